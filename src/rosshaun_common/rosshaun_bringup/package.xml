@@ -1,0 +1,13 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>rosshaun_bringup</name>
+  <version>0.1.0</version>
+  <description>Launch files, configuration and scripts that start Rosshaun on the robot, on a PC and in the simulator.</description>
+  <maintainer email="dev@rosshaun.invalid">Rosshaun developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <exec_depend>rosshaun_description</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <test_depend>rostest</test_depend>
+</package>

@@ -1,0 +1,1 @@
+"""rosshaun_hw_iface: ROS-free core of the package (importable without a roscore)."""
