@@ -3,4 +3,4 @@ from setuptools import setup
 
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=["rosshaun_hw_iface"], package_dir={"": "src"}))
+setup(**generate_distutils_setup(packages=["rosshaun_hw_iface", "rosshaun_hw_iface.rosserial"], package_dir={"": "src"}))
