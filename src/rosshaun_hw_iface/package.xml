@@ -16,4 +16,12 @@
   <exec_depend>python3-serial</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <!-- rosserial bridge -->
+  <depend>rosserial_msgs</depend>
+  <depend>diagnostic_msgs</depend>
+  <exec_depend>roslib</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
+  <exec_depend>python3-genmsg</exec_depend>
+  <test_depend>python3-hypothesis</test_depend>
+  <test_depend>g++</test_depend>
 </package>
