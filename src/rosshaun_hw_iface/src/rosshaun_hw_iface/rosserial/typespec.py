@@ -51,6 +51,17 @@ class TypeLoader:
             raise TypeNotFound(f"service type {type_name}: {exc}") from exc
         return spec
 
+    def package_dir(self, package):
+        """The package's folder, None if ROS does not know it."""
+        return self._paths.get(package)
+
+    def is_service(self, type_name):
+        """True if ``package/Type`` names a .srv file (and no .msg file)."""
+        package, name = genmsg.package_resource_name(type_name)
+        folder = self._paths.get(package)
+        return bool(folder) and not os.path.isfile(os.path.join(folder, "msg", name + ".msg")) and \
+            os.path.isfile(os.path.join(folder, "srv", name + ".srv"))
+
     def md5(self, spec):
         """genmsg's md5 sum of a loaded MsgSpec or SrvSpec."""
         return genmsg.compute_md5(self._context, spec)
