@@ -23,5 +23,4 @@
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-genmsg</exec_depend>
   <test_depend>python3-hypothesis</test_depend>
-  <test_depend>g++</test_depend>
 </package>

@@ -1,6 +1,5 @@
 """The firmware's C++ ros_lib, generated and built with g++ on the host, against the Python side
 over a pty: the same frame vectors both ways, then a full device through the Python bridge."""
-import glob
 import json
 import os
 import re
@@ -192,3 +191,13 @@ def test_cpp_device_through_the_python_bridge(built):
         reader.join()
         pty.close()
         assert proc.wait(timeout=GENEROUS) == 0
+
+
+def test_sketch_builds_for_the_atmega2560(built):
+    _, _, out = built
+    avr = "/usr/share/arduino/hardware/arduino/avr"
+    subprocess.run(["avr-g++", "-mmcu=atmega2560", "-DF_CPU=16000000L", "-DARDUINO=10805", "-DARDUINO_AVR_MEGA2560",
+                    "-std=gnu++11", "-Os", "-Wall", "-Wextra", "-Werror", "-fno-exceptions", "-fno-threadsafe-statics",
+                    "-c", "-I", f"{avr}/cores/arduino", "-I", f"{avr}/variants/mega", "-I", ROS_LIB,
+                    "-I", str(out / "include"), os.path.join(ROS_LIB, "host", "avr_compile_check.cpp"),
+                    "-o", str(out / "avr_compile_check.o")], check=True)

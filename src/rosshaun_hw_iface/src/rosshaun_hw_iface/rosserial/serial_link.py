@@ -4,7 +4,6 @@ ROS-free; the node calls ``step(bridge)`` in its loop. A port that fails to open
 read or write (USB replug, a closed pty), is closed and retried every ``reconnect_period``; the
 bridge is told through ``connected()`` / ``disconnected()``.
 """
-import threading
 import time
 
 import serial
@@ -22,7 +21,6 @@ class SerialLink:
         self._clock = clock
         self._sleep = sleep
         self._port = None
-        self._lock = threading.Lock()
         self._next_attempt = 0.0
         self._open_error = None
         self.opened = 0
