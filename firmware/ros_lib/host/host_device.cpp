@@ -1,7 +1,8 @@
 // The firmware's ros_lib built on the host, for the tests that run it against the Python bridge.
 //   host_device codec-echo TTY   decode frames from TTY and send each one back re-encoded
 //   host_device device TTY       a rosserial device: chatter, echo_in -> echo_out, imu,
-//                                service mower_state, parameter device_gain logged back
+//                                service mower_state, parameter device_gain logged back,
+//                                calls host_mower_state and logs the answer
 #include <stdio.h>
 #include <string.h>
 
@@ -61,6 +62,9 @@ static void on_mower_state(const rosshaun_msgs::MowerState::Request &req, rossha
 static ros::ServiceServer<rosshaun_msgs::MowerState::Request, rosshaun_msgs::MowerState::Response>
     mower_state("mower_state", &on_mower_state);
 
+static ros::ServiceClient<rosshaun_msgs::MowerState::Request, rosshaun_msgs::MowerState::Response>
+    host_mower_state("host_mower_state");
+
 static int device()
 {
   nh.initNode();
@@ -69,6 +73,7 @@ static int device()
   nh.advertise(imu);
   nh.subscribe(echo_in);
   nh.advertiseService(mower_state);
+  nh.serviceClient(host_mower_state);
   static double covariance[9] = {0.5, 0, 0, 0, 0.25, 0, 0, 0, -1.0};
   bool asked = false;
   unsigned long last = 0;
@@ -84,6 +89,15 @@ static int device()
       asked = true;
       if (nh.getParam("device_gain", &gain)) snprintf(text, sizeof(text), "gain %.2f", gain);
       else snprintf(text, sizeof(text), "no gain");
+      nh.loginfo(text);
+      rosshaun_msgs::MowerState::Request request;
+      rosshaun_msgs::MowerState::Response response;
+      request.mask = 8;
+      request.estop = true;
+      if (host_mower_state.call(request, response))
+        snprintf(text, sizeof(text), "host answered %d %d %s", response.accepted, response.state, response.message);
+      else
+        snprintf(text, sizeof(text), "host did not answer");
       nh.loginfo(text);
     }
     if (nh.getHardware()->time() - last > 50)
