@@ -222,3 +222,54 @@ def test_blocking_client_call_needs_read():
     with pytest.raises(ClientError, match="read function"):
         nh.get_param("x")
 
+
+
+reserved_or_known = st.sampled_from([0, 1, 2, 3, 4, 5, 6, 7, 10, 11, 99, 100, 125, 126, 65535])
+
+
+@settings(max_examples=150, derandomize=True, deadline=None)
+@given(st.lists(st.tuples(reserved_or_known, st.binary(max_size=60)), min_size=1, max_size=10))
+def test_random_payloads_on_any_topic_id_never_break_either_end(frames):
+    link = Link()
+    pub = link.nh.advertise("status", Status)
+    got = []
+    link.nh.subscribe("stepper_setpoint", StepperSetpoint, got.append)
+    link.connect()
+    for topic_id, payload in frames:
+        link.bridge.receive(protocol.encode_frame(topic_id, payload))  # device -> bridge
+        link.nh.receive(protocol.encode_frame(topic_id, payload))      # bridge -> device
+    link.pump()
+    link.bridge.connected()  # whatever happened, a new negotiation brings the link back
+    link.pump()
+    assert link.nh.connected and link.bridge.synced
+    assert pub.publish(Status(state=4))
+    link.pump()
+    assert link.ros.published["status"][-1] == Status(state=4)
+    link.ros.subscribers["stepper_setpoint"](StepperSetpoint(left=2.0))
+    link.pump()
+    assert got[-1] == StepperSetpoint(left=2.0)
+
+
+def test_client_counts_payloads_that_do_not_fit(link):
+    link.nh.receive(protocol.encode_frame(protocol.ID_TIME, b"\x01"))
+    link.nh.receive(protocol.encode_frame(100, b"\x01"))  # stepper_setpoint needs more bytes
+    assert link.nh.bad_messages == 2 and link.received == []
+
+
+def test_unanswered_request_is_repeated_until_the_device_answers():
+    link = Link()
+    link.nh.advertise("status", Status)
+    link.bridge.connected()
+    assert link.to_device.get_nowait() == protocol.REQUEST_TOPICS_FRAME  # lost: the device is in its bootloader
+    link.bridge.tick()
+    assert link.to_device.empty()  # not yet
+    link.clock.t += 1.1
+    link.bridge.tick()
+    assert link.to_device.get_nowait() == protocol.REQUEST_TOPICS_FRAME
+    link.to_device.put(protocol.REQUEST_TOPICS_FRAME)
+    link.pump()
+    assert link.bridge.synced
+    link.clock.t += 1.1
+    link.to_device.queue.clear()
+    link.bridge.tick()
+    assert link.to_device.empty()  # synced: no more requests

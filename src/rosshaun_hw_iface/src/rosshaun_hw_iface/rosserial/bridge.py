@@ -36,10 +36,11 @@ class BridgeConfig:
     sync_timeout: float = 15.0      # [s] no time request for this long: request topics again (rosserial: 3 x 5 s)
     frame_timeout: float = 0.5      # [s] silence in the middle of a frame before it is dropped as truncated
     service_timeout: float = 10.0   # [s] wait for a device's service response before failing the call
+    request_retry: float = 1.0      # [s] while unsynced, request topics again (an Arduino resetting on open misses one)
     max_payload: int = protocol.DEFAULT_MAX_PAYLOAD  # [bytes] longer frames are taken as corrupted headers
 
     def __post_init__(self):
-        for name in ("sync_timeout", "frame_timeout", "service_timeout"):
+        for name in ("sync_timeout", "frame_timeout", "service_timeout", "request_retry"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
         if not 0 < self.max_payload <= 0xFFFF:
@@ -169,6 +170,7 @@ class Bridge:
         self.synced = False
         self._last_sync = None
         self._last_rx = None
+        self._last_request = None
 
     # --- session --------------------------------------------------------------------------
     def connected(self):
@@ -190,6 +192,7 @@ class Bridge:
             self._forget_routes()
 
     def request_topics(self):
+        self._last_request = self._clock()
         self._send_raw(protocol.REQUEST_TOPICS_FRAME)
 
     def shutdown(self):
@@ -214,6 +217,8 @@ class Bridge:
         if self.decoder.pending and self._last_rx is not None and now - self._last_rx > self.config.frame_timeout:
             for frame in self.decoder.expire():
                 self._dispatch(frame)
+        if self.connected_now and not self.synced and now - self._last_request > self.config.request_retry:
+            self.request_topics()
         if self.connected_now and now - self._last_sync > self.config.sync_timeout:
             if self.synced:
                 self._ros.log(LOG_ERROR, "rosserial: lost sync with device, requesting topics again")
@@ -466,8 +471,9 @@ class Bridge:
         self._ros.log(min(max(log.level, LOG_DEBUG), LOG_FATAL), log.msg)
 
     def _time_request(self, payload):
-        with self._state_lock:
+        with self._state_lock:  # a device asks for the time only once it is configured
             self._last_sync = self._clock()
+            self.synced = True
         secs, nsecs = self._ros.now()
         self.send(protocol.ID_TIME, struct.pack("<II", secs, nsecs))
 

@@ -125,6 +125,7 @@ class NodeHandle:
         self._last_sync_answer = None
         self._param_response = None
         self.tx_stopped = False
+        self.bad_messages = 0  # frames whose payload did not fit their topic's type
 
     # --- endpoints (declare before spinning, as on the Arduino) -----------------------------
     def advertise(self, topic, msg_class):
@@ -195,22 +196,24 @@ class NodeHandle:
 
     def _dispatch(self, frame):
         topic_id = frame.topic_id
-        if topic_id == protocol.ID_PUBLISHER:
-            self._negotiate()
-        elif topic_id == protocol.ID_TX_STOP:
-            self.connected = False
-            self.tx_stopped = True
-        elif topic_id == protocol.ID_TIME:
-            self._time_answer(frame.payload)
-        elif topic_id == protocol.ID_PARAMETER_REQUEST:
-            self._param_response = deserialize(RequestParamResponse, frame.payload)
-        elif topic_id in self._by_id:
-            sub = self._by_id[topic_id]
-            try:
-                msg = deserialize(sub.msg_class, frame.payload)
-            except Exception:  # noqa: BLE001 - a payload that does not fit is dropped, as on the device
+        try:
+            if topic_id == protocol.ID_PUBLISHER:
+                self._negotiate()
+            elif topic_id == protocol.ID_TX_STOP:
+                self.connected = False
+                self.tx_stopped = True
+            elif topic_id == protocol.ID_TIME:
+                self._time_answer(frame.payload)
+            elif topic_id == protocol.ID_PARAMETER_REQUEST:
+                self._param_response = deserialize(RequestParamResponse, frame.payload)
+            if topic_id not in self._by_id:
                 return
-            sub.callback(msg)
+            sub = self._by_id[topic_id]
+            msg = deserialize(sub.msg_class, frame.payload)
+        except Exception:  # noqa: BLE001 - genpy raises several kinds; the frame is dropped, as on the device
+            self.bad_messages += 1
+            return
+        sub.callback(msg)  # the emulator's own errors are not hidden
 
     def _negotiate(self):
         for endpoint in self._publishers + self._subscribers:
@@ -229,7 +232,7 @@ class NodeHandle:
         self._send(protocol.ID_TIME, struct.pack("<II", 0, 0))
 
     def _time_answer(self, payload):
-        secs, nsecs = struct.unpack("<II", payload[:8])
+        secs, nsecs = struct.unpack("<II", payload)
         now = self._clock()
         half_round_trip = (now - self._sync_request_at) / 2 if self._sync_request_at is not None else 0.0
         self._time_offset = secs + nsecs * 1e-9 + half_round_trip - now

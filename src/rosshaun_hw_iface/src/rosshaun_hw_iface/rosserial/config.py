@@ -11,6 +11,7 @@ class SerialNodeConfig:
     sync_timeout: float = 15.0       # [s] without a time request before topics are requested again
     frame_timeout: float = 0.5       # [s] of silence mid-frame before the partial frame is dropped
     service_timeout: float = 10.0    # [s] a ROS caller waits for the device's service response
+    request_retry: float = 1.0       # [s] while unsynced, between requests for the device's topics
     reconnect_period: float = 0.2    # [s] between attempts to reopen a lost port
     diagnostics_period: float = 1.0  # [s] between link diagnostics on /diagnostics
 
@@ -23,7 +24,8 @@ class SerialNodeConfig:
             raise ValueError(f"parameter ~port must be a non-empty string, got {values['port']!r}")
         if isinstance(values["baud"], bool) or not isinstance(values["baud"], int) or values["baud"] <= 0:
             raise ValueError(f"parameter ~baud must be a positive integer, got {values['baud']!r}")
-        for name in ("sync_timeout", "frame_timeout", "service_timeout", "reconnect_period", "diagnostics_period"):
+        for name in ("sync_timeout", "frame_timeout", "service_timeout", "request_retry", "reconnect_period",
+                     "diagnostics_period"):
             value = values[name]
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not value > 0:
                 raise ValueError(f"parameter ~{name} must be a number > 0, got {value!r}")
@@ -32,4 +34,4 @@ class SerialNodeConfig:
 
     def bridge_config(self):
         return BridgeConfig(sync_timeout=self.sync_timeout, frame_timeout=self.frame_timeout,
-                            service_timeout=self.service_timeout)
+                            service_timeout=self.service_timeout, request_retry=self.request_retry)
