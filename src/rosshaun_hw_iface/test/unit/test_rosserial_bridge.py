@@ -273,3 +273,15 @@ def test_unanswered_request_is_repeated_until_the_device_answers():
     link.to_device.queue.clear()
     link.bridge.tick()
     assert link.to_device.empty()  # synced: no more requests
+
+
+def test_service_with_wrong_md5_is_not_served():
+    class OldMowerState(MowerState):
+        class _request_class(MowerStateRequest):
+            _md5sum = "ffffffffffffffffffffffffffffffff"
+
+    link = Link()
+    link.nh.advertise_service("mower_state", OldMowerState, lambda req: MowerStateResponse())
+    link.connect()
+    assert "mower_state" not in link.ros.servers
+    assert "md5 mismatch for the service request" in link.bridge.refused["mower_state"]

@@ -200,8 +200,9 @@ class Bridge:
         if self.connected_now:
             self._send_raw(protocol.TX_STOP_FRAME)
         self._workers.shutdown(wait=False)
-        for _, _, server in list(self._services.values()):
-            server.server.shutdown()
+        for _, _, service in list(self._services.values()):
+            if service.server is not None:
+                service.server.shutdown()
         for _, _, sub in list(self._subscribers.values()):
             sub.unregister()
 
@@ -352,34 +353,48 @@ class Bridge:
             self.counters.messages_out += 1
 
     # device-side service servers: ROS calls -> request frame -> device -> response frame -> ROS
-    def _device_service(self, info):
+    def _service_endpoint(self, payload, part):
+        """TopicInfo of a service endpoint, its resolved class, or (info, None) when refused.
+        ``part`` is "_request_class" or "_response_class": the half whose md5 the device sent."""
+        info = self._topic_info(payload)
         srv_class = self._resolve(info, service=True)
-        if srv_class is None:
-            return None, None
+        what = "the service request" if part == "_request_class" else "the service response"
+        if srv_class is None or not self._md5_matches(info, getattr(srv_class, part)._md5sum, what):
+            return info, None
+        return info, srv_class
+
+    def _device_service(self, info, srv_class):
         entry = self._services.get(info.topic_name)
         if entry is None or entry[0] != info.message_type:
-            if entry is not None:
+            if entry is not None and entry[2].server is not None:
                 entry[2].server.shutdown()
-            service = _DeviceService(srv_class)
-            service.server = self._ros.service_server(info.topic_name, srv_class,
-                                                      lambda req: self._call_device(info.topic_name, service, req))
-            self._services[info.topic_name] = (info.message_type, None, service)
-            entry = self._services[info.topic_name]
-        return entry[2], srv_class
+            self._services[info.topic_name] = entry = (info.message_type, None, _DeviceService(srv_class))
+        return entry[2]
+
+    def _serve_when_complete(self, name, service):
+        """The ROS service exists once both halves were accepted (a refused half leaves it out)."""
+        if service.request_id is None or service.response_id is None:
+            return
+        self.refused.pop(name, None)
+        if service.server is None:
+            service.server = self._ros.service_server(name, service.srv_class,
+                                                      lambda req: self._call_device(name, service, req))
 
     def _setup_service_server_publisher(self, payload):
-        info = self._topic_info(payload)
-        service, srv_class = self._device_service(info)
-        if service and self._md5_matches(info, srv_class._response_class._md5sum, "the service response"):
+        info, srv_class = self._service_endpoint(payload, "_response_class")
+        if srv_class is not None:
+            service = self._device_service(info, srv_class)
             service.response_id = info.topic_id
             self._inbound[info.topic_id] = lambda data: self._device_answered(service, data)
+            self._serve_when_complete(info.topic_name, service)
 
     def _setup_service_server_subscriber(self, payload):
-        info = self._topic_info(payload)
-        service, srv_class = self._device_service(info)
-        if service and self._md5_matches(info, srv_class._request_class._md5sum, "the service request"):
+        info, srv_class = self._service_endpoint(payload, "_request_class")
+        if srv_class is not None:
+            service = self._device_service(info, srv_class)
             service.request_id = info.topic_id
             service.buffer_size = info.buffer_size
+            self._serve_when_complete(info.topic_name, service)
 
     def _call_device(self, name, service, request):
         with service.call_lock:  # the device answers one request at a time
@@ -407,29 +422,26 @@ class Bridge:
             service.answered.notify_all()
 
     # device-side service clients: device request frame -> ROS service -> response frame
-    def _device_client(self, info):
-        srv_class = self._resolve(info, service=True)
-        if srv_class is None:
-            return None, None
+    def _device_client(self, info, srv_class):
         entry = self._clients.get(info.topic_name)
         if entry is None or entry[0] != info.message_type:
             client = _DeviceClient(srv_class, self._ros.service_proxy(info.topic_name, srv_class))
             self._clients[info.topic_name] = (info.message_type, None, client)
             entry = self._clients[info.topic_name]
-        return entry[2], srv_class
+        self.refused.pop(info.topic_name, None)
+        return entry[2]
 
     def _setup_service_client_publisher(self, payload):
-        info = self._topic_info(payload)
-        client, srv_class = self._device_client(info)
-        if client and self._md5_matches(info, srv_class._request_class._md5sum, "the service request"):
+        info, srv_class = self._service_endpoint(payload, "_request_class")
+        if srv_class is not None:
+            client = self._device_client(info, srv_class)
             name = info.topic_name
             self._inbound[info.topic_id] = lambda data: self._workers.submit(self._call_ros, name, client, data)
 
     def _setup_service_client_subscriber(self, payload):
-        info = self._topic_info(payload)
-        client, srv_class = self._device_client(info)
-        if client and self._md5_matches(info, srv_class._response_class._md5sum, "the service response"):
-            client.response_id = info.topic_id
+        info, srv_class = self._service_endpoint(payload, "_response_class")
+        if srv_class is not None:
+            self._device_client(info, srv_class).response_id = info.topic_id
 
     def _call_ros(self, name, client, data):
         try:
