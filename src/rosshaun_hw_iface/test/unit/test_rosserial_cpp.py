@@ -176,7 +176,7 @@ def test_cpp_device_through_the_python_bridge(built):
         assert imu.header.frame_id == "imu_link" and imu.orientation.w == 1.0
         assert imu.angular_velocity.z == -0.125
         assert list(imu.orientation_covariance) == [0.5, 0, 0, 0, 0.25, 0, 0, 0, -1.0]
-        assert imu.header.stamp.secs > 0  # time came from the host's sync
+        assert 1000 <= imu.header.stamp.secs < 1000 + GENEROUS  # host time (1000.5 s) plus time since the sync
 
         bridge.shutdown()  # TX_STOP: the device stops publishing (it published every 50 ms)
         last_change = [time.monotonic(), len(ros.published["chatter"])]

@@ -90,6 +90,7 @@ def test_config_defaults_and_validation():
     assert config.bridge_config().sync_timeout == 15.0
     given = {"port": "/dev/ttyUSB0", "baud": 115200}
     assert SerialNodeConfig.from_params(lambda n, d: given.get(n, d)).baud == 115200
+    assert SerialNodeConfig.from_params(lambda n, d: "57600" if n == "baud" else d).baud == 57600
     for name, value in (("baud", 0), ("baud", "fast"), ("port", ""), ("frame_timeout", -1.0), ("sync_timeout", True)):
         with pytest.raises(ValueError, match=f"~{name}"):
             SerialNodeConfig.from_params(lambda n, d: value if n == name else d)

@@ -6,7 +6,7 @@ from .bridge import BridgeConfig
 
 @dataclass(frozen=True)
 class SerialNodeConfig:
-    port: str = "/dev/ttyACM0"       # serial device (a udev symlink or a pty path works too)
+    port: str = "/dev/ttyACM0"       # serial device; the Mega's USB serial (rosserial_python: /dev/ttyUSB0)
     baud: int = 57600                # line rate [bit/s], as rosserial_python
     sync_timeout: float = 15.0       # [s] without a time request before topics are requested again
     frame_timeout: float = 0.5       # [s] of silence mid-frame before the partial frame is dropped
@@ -22,8 +22,12 @@ class SerialNodeConfig:
         values = {name: get(name, getattr(defaults, name)) for name in cls.__dataclass_fields__}
         if not isinstance(values["port"], str) or not values["port"]:
             raise ValueError(f"parameter ~port must be a non-empty string, got {values['port']!r}")
-        if isinstance(values["baud"], bool) or not isinstance(values["baud"], int) or values["baud"] <= 0:
+        baud = values["baud"]
+        if isinstance(baud, str) and baud.strip().isdigit():  # rosserial_python takes int(baud) too
+            baud = int(baud)
+        if isinstance(baud, bool) or not isinstance(baud, int) or baud <= 0:
             raise ValueError(f"parameter ~baud must be a positive integer, got {values['baud']!r}")
+        values["baud"] = baud
         for name in ("sync_timeout", "frame_timeout", "service_timeout", "request_retry", "reconnect_period",
                      "diagnostics_period"):
             value = values[name]
