@@ -36,8 +36,7 @@ ID_TIME = 10
 ID_TX_STOP = 11
 FIRST_USER_TOPIC_ID = 100  # rosserial_client numbers its subscribers from 100, publishers after them
 
-# The host's "tell me your topics" request: an empty frame on ID_PUBLISHER.
-DEFAULT_MAX_PAYLOAD = 4096
+DEFAULT_MAX_PAYLOAD = 4096  # [bytes] longer "frames" are taken as corrupted headers
 
 
 class FrameError(ValueError):
@@ -179,5 +178,6 @@ class FrameDecoder:
         return frames
 
 
+# The host's "tell me your topics" request (an empty frame on ID_PUBLISHER) and its "stop sending".
 REQUEST_TOPICS_FRAME = encode_frame(ID_PUBLISHER)
 TX_STOP_FRAME = encode_frame(ID_TX_STOP)
