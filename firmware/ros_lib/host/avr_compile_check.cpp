@@ -15,4 +15,4 @@ ros::Subscriber<rosshaun_msgs::StepperSetpoint> sub("stepper_setpoint", &on_setp
 void serve(const rosshaun_msgs::MowerState::Request &req, rosshaun_msgs::MowerState::Response &res) { res.accepted = req.start; }
 ros::ServiceServer<rosshaun_msgs::MowerState::Request, rosshaun_msgs::MowerState::Response> srv("mower_state", &serve);
 void setup() { nh.initNode(); nh.advertise(chatter); nh.advertise(imu_pub); nh.subscribe(sub); nh.advertiseService(srv); }
-void loop() { text.data = "hi"; chatter.publish(&text); imu.orientation.w = 1.0; imu_pub.publish(&imu); float g; nh.getParam("g", &g); nh.spinOnce(); }
+void loop() { text.data = "hi"; chatter.publish(&text); imu.orientation.w = 1.0; imu_pub.publish(&imu); float g; nh.getParam("g", &g); int steps[2]; nh.getParam("steps", steps, 2); bool flag; nh.getParam("flag", &flag); nh.spinOnce(); }

@@ -90,6 +90,11 @@ static int device()
       if (nh.getParam("device_gain", &gain)) snprintf(text, sizeof(text), "gain %.2f", gain);
       else snprintf(text, sizeof(text), "no gain");
       nh.loginfo(text);
+      int32_t steps[2] = {0, 0};
+      bool flag = false;
+      bool got = nh.getParam("device_steps", steps, 2) && nh.getParam("device_flag", &flag);
+      snprintf(text, sizeof(text), "steps %ld %ld flag %d (%s)", (long)steps[0], (long)steps[1], flag, got ? "ok" : "missing");
+      nh.loginfo(text);
       rosshaun_msgs::MowerState::Request request;
       rosshaun_msgs::MowerState::Response response;
       request.mask = 8;

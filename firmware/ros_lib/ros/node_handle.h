@@ -275,6 +275,19 @@ namespace ros
         for (int i = 0; i < length; i++) out[i] = param_.ints[i];
         return true;
       }
+      // An Arduino `int` is 16 bits: rosserial_arduino sketches pass int* (truncated like theirs).
+      bool getParam(const char *name, int16_t *out, int length = 1, unsigned long timeout_ms = 1000)
+      {
+        if (!requestParam(name, timeout_ms) || (int)param_.ints_length != length) return false;
+        for (int i = 0; i < length; i++) out[i] = (int16_t)param_.ints[i];
+        return true;
+      }
+      bool getParam(const char *name, bool *out, int length = 1, unsigned long timeout_ms = 1000)
+      {
+        if (!requestParam(name, timeout_ms) || (int)param_.ints_length != length) return false;
+        for (int i = 0; i < length; i++) out[i] = param_.ints[i] != 0;
+        return true;
+      }
       bool getParam(const char *name, float *out, int length = 1, unsigned long timeout_ms = 1000)
       {
         if (!requestParam(name, timeout_ms) || (int)param_.floats_length != length) return false;

@@ -136,7 +136,7 @@ def test_cpp_device_through_the_python_bridge(built):
     _, binary, _ = built
     pty = Pty()
     ros = RecordingRos()
-    ros.params["device_gain"] = 2.5
+    ros.params.update(device_gain=2.5, device_steps=[3200, -5], device_flag=True)
     ros.proxies["host_mower_state"] = lambda req: MowerStateResponse(accepted=req.estop, state=req.mask, message="host")
     link = FdLink(pty.master)
     bridge = Bridge(ros, link.write, time.monotonic)
@@ -161,6 +161,7 @@ def test_cpp_device_through_the_python_bridge(built):
         assert ros.published["chatter"][0].data.startswith("hello ")
         assert bridge.refused == {} and bridge.synced
         wait_for(lambda: (1, "gain 2.50") in ros.logs)
+        wait_for(lambda: (1, "steps 3200 -5 flag 1 (ok)") in ros.logs)
         wait_for(lambda: (1, "host answered 1 8 host") in ros.logs)  # the device's service client
 
         wait_for(lambda: "echo_in" in ros.subscribers)
