@@ -285,3 +285,16 @@ def test_service_with_wrong_md5_is_not_served():
     link.connect()
     assert "mower_state" not in link.ros.servers
     assert "md5 mismatch for the service request" in link.bridge.refused["mower_state"]
+
+
+def test_groovy_device_is_named_in_the_sync_error():
+    link = Link()
+    link.bridge.connected()
+    old_frame = bytearray(protocol.encode_frame(protocol.ID_TIME, bytes(8)))
+    old_frame[1] = 0xFF  # rosserial 0.4 and earlier sent ff ff
+    link.bridge.receive(bytes(old_frame))
+    link.clock.t += 16.0
+    link.bridge.tick()
+    errors = [text for level, text in link.ros.logs if level == LOG_ERROR]
+    assert any("unable to sync" in text and "0xff" in text and "groovy" in text for text in errors)
+    assert link.bridge.status().level == DIAG_ERROR

@@ -224,8 +224,12 @@ class Bridge:
             if self.synced:
                 self._ros.log(LOG_ERROR, "rosserial: lost sync with device, requesting topics again")
             else:
+                seen = self.decoder.stats.last_bad_version
+                hint = (f"; its frames carry protocol version 0x{seen:02x}, "
+                        f"{protocol.PROTOCOL_VERSION_NAMES.get(seen, 'unknown')}, we speak 0x{protocol.PROTOCOL_VERSION:02x} "
+                        "(rosserial 0.5+, hydro and later): rebuild its firmware with this ros_lib") if seen >= 0 else ""
                 self._ros.log(LOG_ERROR, "rosserial: unable to sync with device; possible link problem or a "
-                                         "device built for another rosserial protocol version")
+                                         "device built for another rosserial protocol version" + hint)
             self.synced = False
             self._last_sync = now
             self.request_topics()

@@ -146,12 +146,20 @@ class FrameDecoder:
             if len(buf) < 2:
                 break
             version = buf[1]
-            if version != PROTOCOL_VERSION:
-                if version == SYNC_FLAG:  # a run of flags: the frame may begin at the next one
+            if version == SYNC_FLAG:
+                if len(buf) < 3:
+                    break
+                if buf[2] in (SYNC_FLAG, PROTOCOL_VERSION):  # a run of flags: the frame may begin at the next one
                     stats.skipped_bytes += 1
-                else:
+                    del buf[:1]
+                else:  # ff ff then data: a rev 0 (groovy) frame; neither ff can start a frame of ours
                     stats.bad_version += 1
-                    stats.last_bad_version = version
+                    stats.last_bad_version = SYNC_FLAG
+                    del buf[:2]
+                continue
+            if version != PROTOCOL_VERSION:
+                stats.bad_version += 1
+                stats.last_bad_version = version
                 del buf[:1]
                 continue
             if len(buf) < 5:
