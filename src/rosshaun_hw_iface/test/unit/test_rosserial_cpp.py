@@ -3,11 +3,9 @@ over a pty: the same frame vectors both ways, then a full device through the Pyt
 import json
 import os
 import re
-import select
 import subprocess
 import threading
 import time
-import tty
 
 import pytest
 import roslib.message
@@ -17,7 +15,7 @@ from std_msgs.msg import String
 
 from rosshaun_hw_iface.rosserial import protocol
 from rosshaun_hw_iface.rosserial.bridge import Bridge
-from rosshaun_hw_iface.rosserial.client import FdLink
+from rosshaun_hw_iface.rosserial.client import PtyPort
 from rosshaun_hw_iface.rosserial.generator import FIRMWARE_TYPES, generate
 from rosshaun_hw_iface.rosserial.loopback import RecordingRos
 from rosshaun_hw_iface.rosserial.typespec import TypeLoader
@@ -78,36 +76,24 @@ def test_generation_writes_nothing_new_when_unchanged(built):
     assert {p: os.stat(p).st_mtime_ns for p in headers.values()} == before
 
 
-class Pty:
-    def __init__(self):
-        self.master, self.slave = os.openpty()
-        tty.setraw(self.slave)
-        self.path = os.ttyname(self.slave)
-
-    def read_until(self, predicate, timeout=GENEROUS):
-        data = b""
-        deadline = time.monotonic() + timeout
-        while not predicate(data):
-            assert time.monotonic() < deadline, f"only got {data.hex()}"
-            ready, _, _ = select.select([self.master], [], [], 0.1)
-            if ready:
-                data += os.read(self.master, 4096)
-        return data
-
-    def close(self):
-        os.close(self.master)
-        os.close(self.slave)
+def read_until(port, predicate, timeout=GENEROUS):
+    data = b""
+    deadline = time.monotonic() + timeout
+    while not predicate(data):
+        assert time.monotonic() < deadline, f"only got {data.hex()}"
+        data += port.read(0.1)
+    return data
 
 
 def test_cpp_codec_echoes_the_vectors_byte_exact(built):
     _, binary, _ = built
-    pty = Pty()
-    proc = subprocess.Popen([binary, "codec-echo", pty.path])
+    pty = PtyPort()
+    proc = subprocess.Popen([binary, "codec-echo", pty.slave_path])
     try:
         expected = b"".join(bytes.fromhex(v["frame"]) for v in VECTORS)
         noise = b"\x00\x13\xfe"  # no sync flag: the C++ decoder skips it
-        FdLink(pty.master).write(noise.join(bytes.fromhex(v["frame"]) for v in VECTORS))
-        echoed = pty.read_until(lambda d: len(d) >= len(expected))
+        pty.write(noise.join(bytes.fromhex(v["frame"]) for v in VECTORS))
+        echoed = read_until(pty, lambda d: len(d) >= len(expected))
         assert echoed == expected
         decoded = protocol.FrameDecoder().feed(echoed)
         assert decoded == [protocol.Frame(v["topic_id"], bytes.fromhex(v["payload"])) for v in VECTORS]
@@ -118,14 +104,14 @@ def test_cpp_codec_echoes_the_vectors_byte_exact(built):
 
 def test_cpp_decoder_drops_bad_frames_and_keeps_good_ones(built):
     _, binary, _ = built
-    pty = Pty()
-    proc = subprocess.Popen([binary, "codec-echo", pty.path])
+    pty = PtyPort()
+    proc = subprocess.Popen([binary, "codec-echo", pty.slave_path])
     try:
         good = protocol.encode_frame(125, b"kept")
         flipped = bytearray(protocol.encode_frame(125, b"lost"))
         flipped[9] ^= 0x10
-        FdLink(pty.master).write(bytes(flipped) + good)
-        echoed = pty.read_until(lambda d: len(d) >= len(good))
+        pty.write(bytes(flipped) + good)
+        echoed = read_until(pty, lambda d: len(d) >= len(good))
         assert echoed == good
     finally:
         pty.close()
@@ -134,25 +120,24 @@ def test_cpp_decoder_drops_bad_frames_and_keeps_good_ones(built):
 
 def test_cpp_device_through_the_python_bridge(built):
     _, binary, _ = built
-    pty = Pty()
+    pty = PtyPort()
     ros = RecordingRos()
     ros.params.update(device_gain=2.5, device_steps=[3200, -5], device_flag=True)
     ros.proxies["host_mower_state"] = lambda req: MowerStateResponse(accepted=req.estop, state=req.mask, message="host")
-    link = FdLink(pty.master)
-    bridge = Bridge(ros, link.write, time.monotonic)
+    bridge = Bridge(ros, pty.write, time.monotonic)
     running = True
 
     def pump():
         while running:
             try:
-                data = link.read(0.02)
+                data = pty.read(0.02)
             except OSError:
                 return
             if data:
                 bridge.receive(data)
             bridge.tick()
 
-    proc = subprocess.Popen([binary, "device", pty.path])
+    proc = subprocess.Popen([binary, "device", pty.slave_path])
     reader = threading.Thread(target=pump, daemon=True)
     reader.start()
     try:

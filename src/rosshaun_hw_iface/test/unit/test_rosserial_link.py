@@ -1,4 +1,6 @@
 """SerialLink reopens a lost port and tells the bridge; SerialNodeConfig validates parameters."""
+import os
+
 import pytest
 import serial
 
@@ -94,3 +96,19 @@ def test_config_defaults_and_validation():
     for name, value in (("baud", 0), ("baud", "fast"), ("port", ""), ("frame_timeout", -1.0), ("sync_timeout", True)):
         with pytest.raises(ValueError, match=f"~{name}"):
             SerialNodeConfig.from_params(lambda n, d: value if n == name else d)
+
+
+def test_pty_port_link_comes_and_goes(tmp_path):
+    from rosshaun_hw_iface.rosserial.client import PtyPort
+
+    link = str(tmp_path / "ttyMEGA")
+    first = PtyPort(link)
+    assert os.readlink(link) == first.slave_path and first.path == link
+    second = PtyPort(link)           # replugged before the old one was closed: the link moves
+    first.close()
+    assert os.readlink(link) == second.slave_path  # closing the old port leaves the new link alone
+    with open(second.slave_path, "r+b", buffering=0) as bridge_side:
+        bridge_side.write(b"\xff\xfe")
+        assert second.read(5.0) == b"\xff\xfe"
+    second.close()
+    assert not os.path.lexists(link)

@@ -9,10 +9,10 @@ the bridge (``protocol``).
 Transport: ``write(data)`` sends bytes to the host; ``read(timeout)`` (optional) returns the bytes
 that arrived within ``timeout`` seconds (b"" if none). Without ``read`` the owner calls
 ``receive(data)`` itself and only the non-blocking calls are available. ``FdLink`` adapts a file
-descriptor (e.g. the master side of a pty) to this.
+descriptor to this; ``PtyPort`` is one on a new pty, optionally behind a udev-style symlink.
 
-    link = FdLink(master_fd)
-    nh = NodeHandle(link.write, read=link.read)
+    port = PtyPort("/tmp/ttyMEGA")          # the bridge's ~port
+    nh = NodeHandle(port.write, read=port.read)
     status = nh.advertise("status", Status)
     nh.subscribe("stepper_setpoint", StepperSetpoint, on_setpoint)
     nh.advertise_service("mower_state", MowerState, handle_mower_state)
@@ -25,6 +25,7 @@ import os
 import select
 import struct
 import time
+import tty
 from dataclasses import dataclass
 
 from rosserial_msgs.msg import Log, TopicInfo
@@ -73,6 +74,38 @@ class FdLink:
     def read(self, timeout):
         ready, _, _ = select.select([self.fd], [], [], max(timeout, 0.0))
         return os.read(self.fd, 4096) if ready else b""
+
+
+class PtyPort(FdLink):
+    """A pseudo-terminal standing in for a device's USB serial port.
+
+    The emulator reads and writes the master side (this object is its FdLink); the bridge opens
+    ``slave_path``, or ``link`` when given: a symlink to it made atomically, as udev makes
+    /dev/ttyACM0. ``close()`` removes the link first (so the bridge cannot open a reused pts
+    number), then closes the pty: to the bridge that is an unplugged device.
+    """
+
+    def __init__(self, link=None):
+        master, self._slave = os.openpty()
+        super().__init__(master)
+        tty.setraw(self._slave)  # no echo, no line discipline, before anyone opens the slave
+        self.slave_path = os.ttyname(self._slave)
+        self.link = link
+        if link:
+            tmp = f"{link}.{os.getpid()}.new"
+            os.symlink(self.slave_path, tmp)
+            os.replace(tmp, link)
+
+    @property
+    def path(self):
+        """What the bridge should open."""
+        return self.link or self.slave_path
+
+    def close(self):
+        if self.link and os.path.islink(self.link) and os.readlink(self.link) == self.slave_path:
+            os.remove(self.link)
+        os.close(self.fd)
+        os.close(self._slave)
 
 
 class Publisher:
