@@ -112,3 +112,16 @@ def test_pty_port_link_comes_and_goes(tmp_path):
         assert second.read(5.0) == b"\xff\xfe"
     second.close()
     assert not os.path.lexists(link)
+
+
+def test_pty_port_drops_instead_of_blocking_when_nobody_reads():
+    from rosshaun_hw_iface.rosserial.client import PtyPort
+
+    port = PtyPort()
+    try:
+        chunk = bytes(1024)
+        for _ in range(1000):  # far more than a pty buffers
+            port.write(chunk)
+        assert port.dropped_bytes > 0
+    finally:
+        port.close()

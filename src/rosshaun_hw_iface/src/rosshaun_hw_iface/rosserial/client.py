@@ -60,26 +60,47 @@ class ClientError(RuntimeError):
 
 
 class FdLink:
-    """A file descriptor as the client's transport (non-blocking reads with a time-out)."""
+    """A file descriptor as the client's transport (reads with a time-out).
 
-    def __init__(self, fd):
+    With ``drop_when_full`` the descriptor is made non-blocking and bytes that do not fit are
+    dropped and counted in ``dropped_bytes``, as a UART sends into the void when nobody listens:
+    an emulator must not hang because the bridge stopped reading.
+    """
+
+    def __init__(self, fd, drop_when_full=False):
         self.fd = fd
+        self.drop_when_full = drop_when_full
+        self.dropped_bytes = 0
+        if drop_when_full:
+            os.set_blocking(fd, False)
 
     def write(self, data):
         view = memoryview(data)
         while view:
-            written = os.write(self.fd, view)
+            try:
+                written = os.write(self.fd, view)
+            except BlockingIOError:
+                if not self.drop_when_full:
+                    raise
+                self.dropped_bytes += len(view)
+                return
             view = view[written:]
 
     def read(self, timeout):
         ready, _, _ = select.select([self.fd], [], [], max(timeout, 0.0))
-        return os.read(self.fd, 4096) if ready else b""
+        if not ready:
+            return b""
+        try:
+            return os.read(self.fd, 4096)
+        except BlockingIOError:
+            return b""
 
 
 class PtyPort(FdLink):
     """A pseudo-terminal standing in for a device's USB serial port.
 
-    The emulator reads and writes the master side (this object is its FdLink); the bridge opens
+    The emulator reads and writes the master side (this object is its FdLink, dropping what does
+    not fit while nobody reads the other side); the bridge opens
     ``slave_path``, or ``link`` when given: a symlink to it made atomically, as udev makes
     /dev/ttyACM0. ``close()`` removes the link first (so the bridge cannot open a reused pts
     number), then closes the pty: to the bridge that is an unplugged device.
@@ -87,7 +108,7 @@ class PtyPort(FdLink):
 
     def __init__(self, link=None):
         master, self._slave = os.openpty()
-        super().__init__(master)
+        super().__init__(master, drop_when_full=True)
         tty.setraw(self._slave)  # no echo, no line discipline, before anyone opens the slave
         self.slave_path = os.ttyname(self._slave)
         self.link = link
