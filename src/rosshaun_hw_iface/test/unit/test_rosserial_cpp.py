@@ -2,7 +2,9 @@
 over a pty: the same frame vectors both ways, then a full device through the Python bridge."""
 import json
 import os
+import random
 import re
+import struct
 import subprocess
 import threading
 import time
@@ -14,7 +16,7 @@ from rosshaun_msgs.srv import MowerStateRequest, MowerStateResponse
 from std_msgs.msg import String
 
 from rosshaun_hw_iface.rosserial import protocol
-from rosshaun_hw_iface.rosserial.bridge import Bridge
+from rosshaun_hw_iface.rosserial.bridge import Bridge, serialize
 from rosshaun_hw_iface.rosserial.client import PtyPort
 from rosshaun_hw_iface.rosserial.generator import FIRMWARE_TYPES, generate
 from rosshaun_hw_iface.rosserial.loopback import RecordingRos
@@ -189,3 +191,98 @@ def test_sketch_builds_for_the_atmega2560(built):
                     "-c", "-I", f"{avr}/cores/arduino", "-I", f"{avr}/variants/mega", "-I", ROS_LIB,
                     "-I", str(out / "include"), os.path.join(ROS_LIB, "host", "avr_compile_check.cpp"),
                     "-o", str(out / "avr_compile_check.o")], check=True)
+
+
+ROUNDTRIP_TYPES = ["sensor_msgs/Imu", "nav_msgs/Odometry", "sensor_msgs/LaserScan", "std_msgs/Float64MultiArray",
+                   "diagnostic_msgs/DiagnosticArray", "sensor_msgs/JointState", "rosshaun_msgs/SrfRaw",
+                   "rosshaun_msgs/Status", "std_msgs/Int64", "std_msgs/Duration", "sensor_msgs/NavSatFix",
+                   "std_msgs/UInt8MultiArray", "std_msgs/Int8MultiArray", "rosserial_msgs/TopicInfo"]
+INT_RANGES = {"int8": 7, "uint8": 8, "byte": 7, "char": 8, "int16": 15, "uint16": 16, "int32": 31, "uint32": 32,
+              "int64": 63, "uint64": 64}
+
+
+def random_value(slot_type, rng):
+    """A random value of a genpy slot type, down to its primitives."""
+    import genpy
+    if slot_type.endswith("]"):
+        base, size = slot_type[:-1].split("[")
+        count = int(size) if size else rng.randrange(0, 4)
+        if base in ("uint8", "char"):
+            return bytes(rng.randrange(256) for _ in range(count))
+        return [random_value(base, rng) for _ in range(count)]
+    if slot_type in INT_RANGES:
+        bits = INT_RANGES[slot_type]
+        return rng.randrange(-2 ** bits, 2 ** bits) if not slot_type.startswith("u") and slot_type != "char" \
+            else rng.randrange(0, 2 ** bits)
+    if slot_type == "bool":
+        return rng.random() < 0.5
+    if slot_type == "float32":
+        return struct.unpack("<f", struct.pack("<f", rng.uniform(-1e6, 1e6)))[0]
+    if slot_type == "float64":
+        return rng.uniform(-1e12, 1e12)
+    if slot_type == "string":
+        return "".join(rng.choice("abcxyz_/ 019") for _ in range(rng.randrange(0, 12)))
+    if slot_type == "time":
+        return genpy.Time(rng.randrange(2 ** 32), rng.randrange(10 ** 9))
+    if slot_type == "duration":
+        return genpy.Duration(rng.randrange(-2 ** 31, 2 ** 31), rng.randrange(10 ** 9))
+    cls = roslib.message.get_message_class("std_msgs/Header" if slot_type == "Header" else slot_type)
+    return random_message(cls, rng)
+
+
+def random_message(cls, rng):
+    msg = cls()
+    for name, slot_type in zip(cls.__slots__, cls._slot_types):
+        setattr(msg, name, random_value(slot_type, rng))
+    return msg
+
+
+def test_generated_code_reserializes_genpy_bytes_exactly(built):
+    """Per type: bytes from genpy -> C++ deserialize -> C++ serialize -> the same bytes. One C++
+    object per type takes all its messages, as a subscriber's does, so arrays grow and shrink."""
+    _, _, out = built
+    generate(str(out / "include"), ROUNDTRIP_TYPES)
+    includes = "".join(f'#include "{t}.h"\n' for t in ROUNDTRIP_TYPES)
+    cases = "".join(f'  if (strcmp(type, "{t}") == 0) {{ static {t.replace("/", "::")} m; return roundtrip(m, in, out); }}\n'
+                    for t in ROUNDTRIP_TYPES)
+    source = out / "roundtrip.cpp"
+    source.write_text(f"""#include <stdio.h>
+#include <string.h>
+{includes}
+static unsigned char in[65536], out[65536];
+static int roundtrip(ros::Msg &m, unsigned char *i, unsigned char *o) {{ m.deserialize(i); return m.serialize(o); }}
+static int dispatch(const char *type) {{
+{cases}  return -1;
+}}
+int main() {{
+  char type[128];
+  unsigned length;
+  while (scanf("%127s %u", type, &length) == 2) {{
+    for (unsigned k = 0; k < length; k++) {{ unsigned b; if (scanf("%2x", &b) != 1) return 2; in[k] = (unsigned char)b; }}
+    int n = dispatch(type);
+    printf("%d ", n);
+    for (int k = 0; k < n; k++) printf("%02x", out[k]);
+    printf("\\n");
+  }}
+  return 0;
+}}
+""")
+    binary = out / "roundtrip"
+    # Sanitizers make an out-of-bounds access or undefined behaviour in the generated code fail the test.
+    subprocess.run(["g++", "-std=c++11", "-Wall", "-Wextra", "-Werror", "-g", "-fsanitize=address,undefined",
+                    "-fno-sanitize-recover=all", "-I", ROS_LIB, "-I", str(out / "include"),
+                    str(source), "-o", str(binary)], check=True)
+    rng = random.Random(5)
+    cases, lines = [], []
+    for type_name in ROUNDTRIP_TYPES:
+        cls = roslib.message.get_message_class(type_name)
+        for _ in range(20):
+            data = serialize(random_message(cls, rng))
+            cases.append((type_name, data))
+            lines.append(f"{type_name} {len(data)} {data.hex() or '00'}")
+    result = subprocess.run([str(binary)], input="\n".join(lines) + "\n", capture_output=True, text=True, check=True)
+    answers = result.stdout.split("\n")[:len(cases)]
+    assert len(answers) == len(cases)
+    for (type_name, data), answer in zip(cases, answers):
+        length, _, hex_bytes = answer.partition(" ")
+        assert int(length) == len(data) and hex_bytes == data.hex(), type_name

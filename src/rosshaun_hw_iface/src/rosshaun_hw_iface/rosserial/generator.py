@@ -5,9 +5,11 @@ One header per message, ``OUT/<package>/<Type>.h``, declaring ``<package>::<Type
 ``getMD5``; one per service with ``<Type>Request``, ``<Type>Response`` and ``<Type>``. The md5 sums
 are genmsg's. Nested types are generated too. Layout as rosserial's ros_lib: strings are
 ``const char*``, variable-length arrays are ``<name>_length`` + ``st_<name>`` + a pointer that
-``deserialize`` grows with realloc, fixed-length arrays are C arrays. Elements of variable-length arrays are bit-copied from ``st_<name>`` into the
-realloc'ed storage, as ros_lib does (no heap objects with constructors on the AVR); the casts to
-void* say so to the compiler.
+``deserialize`` grows with realloc, fixed-length arrays are C arrays. ``deserialize`` grows a variable-length array's storage with realloc, fills new
+slots with a bit copy of a default-constructed element (no placement new on the AVR; the casts to
+void* say so to the compiler) and deserializes into each element in place, so elements with
+arrays of their own keep their own storage (ros_lib's copy through ``st_<name>`` shares it).
+``<name>_capacity`` remembers what was allocated, so shrinking and growing again leaks nothing.
 
 Command line (the firmware build runs it; nothing generated is committed)::
 
@@ -95,19 +97,24 @@ def message_class(spec, class_name, type_name, md5):
         ctype = cpp_type(base)
         if field.is_array and field.array_len is None:
             decl += [f"      uint32_t {name}_length;", f"      typedef {ctype} _{name}_type;",
-                     f"      _{name}_type st_{name};", f"      _{name}_type* {name};"]
-            init += [f"{name}_length(0)", f"{name}(nullptr)"]
+                     f"      _{name}_type st_{name};", f"      _{name}_type* {name};",
+                     f"      uint32_t {name}_capacity;  // elements allocated by deserialize()"]
+            init += [f"{name}_length(0)", f"{name}(nullptr)", f"{name}_capacity(0)"]
             ser += [f"offset += ros::put(outbuffer + offset, this->{name}_length);",
                     f"for (uint32_t i = 0; i < this->{name}_length; i++) {{",
                     f"  {_put(base, f'this->{name}[i]')}", "}"]
             deser += [f"uint32_t {name}_lengthT;",
                       f"offset += ros::get(inbuffer + offset, {name}_lengthT);",
-                      f"if ({name}_lengthT > this->{name}_length)",
+                      f"if ({name}_lengthT > this->{name}_capacity) {{",
                       f"  this->{name} = (_{name}_type*)realloc((void*)this->{name}, {name}_lengthT * sizeof(_{name}_type));",
+                      f"  const _{name}_type fresh = _{name}_type();",
+                      f"  for (uint32_t i = this->{name}_capacity; i < {name}_lengthT; i++)",
+                      f"    memcpy((void*)&(this->{name}[i]), (const void*)&fresh, sizeof(_{name}_type));",
+                      f"  this->{name}_capacity = {name}_lengthT;",
+                      "}",
                       f"this->{name}_length = {name}_lengthT;",
                       f"for (uint32_t i = 0; i < this->{name}_length; i++) {{",
-                      f"  {_get(base, f'this->st_{name}')}",
-                      f"  memcpy((void*)&(this->{name}[i]), (const void*)&(this->st_{name}), sizeof(_{name}_type));", "}"]
+                      f"  {_get(base, f'this->{name}[i]')}", "}"]
         elif field.is_array:
             decl += [f"      {ctype} {name}[{field.array_len}];"]
             ser += [f"for (uint32_t i = 0; i < {field.array_len}; i++) {{", f"  {_put(base, f'this->{name}[i]')}", "}"]
