@@ -26,6 +26,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROS_LIB = os.path.normpath(os.path.join(rospkg.RosPack().get_path("rosshaun_hw_iface"), "..", "..", "firmware", "ros_lib"))
 VECTORS = json.load(open(os.path.join(HERE, "..", "data", "rosserial_vectors.json")))["vectors"]
 GENEROUS = 60.0  # [s]
+# The host builds run under sanitizers: an out-of-bounds access or undefined behaviour fails the test.
+SANITIZE = ["-fsanitize=address,undefined", "-fno-sanitize-recover=all"]
 
 
 def wait_for(condition, timeout=GENEROUS):
@@ -40,8 +42,9 @@ def built(tmp_path_factory):
     out = tmp_path_factory.mktemp("ros_lib")
     headers = generate(str(out / "include"))
     binary = out / "host_device"
-    subprocess.run(["g++", "-std=c++11", "-Wall", "-Wextra", "-Werror", "-I", ROS_LIB, "-I", str(out / "include"),
-                    os.path.join(ROS_LIB, "host", "host_device.cpp"), "-o", str(binary)], check=True)
+    subprocess.run(["g++", "-std=c++11", "-Wall", "-Wextra", "-Werror", "-g", *SANITIZE, "-I", ROS_LIB,
+                    "-I", str(out / "include"), os.path.join(ROS_LIB, "host", "host_device.cpp"), "-o", str(binary)],
+                   check=True)
     return headers, str(binary), out
 
 
@@ -118,6 +121,29 @@ def test_cpp_decoder_drops_bad_frames_and_keeps_good_ones(built):
     finally:
         pty.close()
         proc.wait(timeout=GENEROUS)
+
+
+def test_cpp_decoder_survives_garbage(built):
+    _, binary, _ = built
+    rng = random.Random(11)
+    garbage = bytearray(rng.randbytes(20000))
+    for _ in range(300):  # plenty of sync flags and plausible headers in the noise
+        i = rng.randrange(len(garbage) - 5)
+        garbage[i:i + 5] = b"\xff\xfe" + bytes(rng.randbytes(3))
+    good = protocol.encode_frame(125, b"after the noise")
+    pty = PtyPort()
+    proc = subprocess.Popen([binary, "codec-echo", pty.slave_path])
+    try:
+        os.set_blocking(pty.fd, True)  # more than a pty buffers: wait for the reader instead of dropping
+        pty.write(bytes(garbage) + bytes(1100) + good)  # zeros past the 1024-byte buffer end any frame begun
+        echoed = read_until(pty, lambda d: d.endswith(good))
+        decoder = protocol.FrameDecoder()
+        frames = decoder.feed(echoed)
+        assert frames[-1] == protocol.Frame(125, b"after the noise")
+        assert decoder.stats.bad_frames == 0 and decoder.stats.skipped_bytes == 0  # only whole frames came back
+    finally:
+        pty.close()
+        assert proc.wait(timeout=GENEROUS) == 0
 
 
 def test_cpp_device_through_the_python_bridge(built):
@@ -268,10 +294,8 @@ int main() {{
 }}
 """)
     binary = out / "roundtrip"
-    # Sanitizers make an out-of-bounds access or undefined behaviour in the generated code fail the test.
-    subprocess.run(["g++", "-std=c++11", "-Wall", "-Wextra", "-Werror", "-g", "-fsanitize=address,undefined",
-                    "-fno-sanitize-recover=all", "-I", ROS_LIB, "-I", str(out / "include"),
-                    str(source), "-o", str(binary)], check=True)
+    subprocess.run(["g++", "-std=c++11", "-Wall", "-Wextra", "-Werror", "-g", *SANITIZE, "-I", ROS_LIB,
+                    "-I", str(out / "include"), str(source), "-o", str(binary)], check=True)
     rng = random.Random(5)
     cases, lines = [], []
     for type_name in ROUNDTRIP_TYPES:
