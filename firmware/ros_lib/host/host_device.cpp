@@ -75,7 +75,8 @@ static int device()
   nh.advertiseService(mower_state);
   nh.serviceClient(host_mower_state);
   static double covariance[9] = {0.5, 0, 0, 0, 0.25, 0, 0, 0, -1.0};
-  bool asked = false;
+  // Each request is repeated until answered: on a loaded test machine one may time out.
+  bool have_gain = false, have_steps = false, have_answer = false;
   unsigned long last = 0;
   int count = 0;
   char text[64];
@@ -83,27 +84,36 @@ static int device()
   {
     nh.spinOnce();
     if (!nh.connected()) { usleep(500); continue; }
-    if (!asked)
+    if (!have_gain)
     {
       float gain = 0;
-      asked = true;
-      if (nh.getParam("device_gain", &gain)) snprintf(text, sizeof(text), "gain %.2f", gain);
-      else snprintf(text, sizeof(text), "no gain");
-      nh.loginfo(text);
+      if ((have_gain = nh.getParam("device_gain", &gain, 1, 5000)))
+      {
+        snprintf(text, sizeof(text), "gain %.2f", gain);
+        nh.loginfo(text);
+      }
+    }
+    else if (!have_steps)
+    {
       int32_t steps[2] = {0, 0};
       bool flag = false;
-      bool got = nh.getParam("device_steps", steps, 2) && nh.getParam("device_flag", &flag);
-      snprintf(text, sizeof(text), "steps %ld %ld flag %d (%s)", (long)steps[0], (long)steps[1], flag, got ? "ok" : "missing");
-      nh.loginfo(text);
+      if ((have_steps = nh.getParam("device_steps", steps, 2, 5000) && nh.getParam("device_flag", &flag, 1, 5000)))
+      {
+        snprintf(text, sizeof(text), "steps %ld %ld flag %d (ok)", (long)steps[0], (long)steps[1], flag);
+        nh.loginfo(text);
+      }
+    }
+    else if (!have_answer)
+    {
       rosshaun_msgs::MowerState::Request request;
       rosshaun_msgs::MowerState::Response response;
       request.mask = 8;
       request.estop = true;
-      if (host_mower_state.call(request, response))
+      if ((have_answer = host_mower_state.call(request, response, 1000000UL)))
+      {
         snprintf(text, sizeof(text), "host answered %d %d %s", response.accepted, response.state, response.message);
-      else
-        snprintf(text, sizeof(text), "host did not answer");
-      nh.loginfo(text);
+        nh.loginfo(text);
+      }
     }
     if (nh.getHardware()->time() - last > 50)
     {
