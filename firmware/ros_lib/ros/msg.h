@@ -86,6 +86,19 @@ namespace ros
   inline int get(const unsigned char *i, Time &t) { get_le(i, t.sec); get_le(i + 4, t.nsec); return 8; }
   inline int get(const unsigned char *i, Duration &d) { get(i, d.sec); get(i + 4, d.nsec); return 8; }
 
+  // End of the payload being deserialized, set by the NodeHandle around its callbacks (0: unknown).
+  // A length field that points past it (a corrupted frame whose checksum still matched) is cut
+  // to what is there, so deserialize() never writes outside the receive buffer.
+  inline const unsigned char *&input_end() { static const unsigned char *end = 0; return end; }
+
+  inline uint32_t bytes_left(const unsigned char *in, uint32_t wanted)
+  {
+    const unsigned char *end = input_end();
+    if (!end) return wanted;
+    if (in >= end) return 0;
+    return wanted > (uint32_t)(end - in) ? (uint32_t)(end - in) : wanted;
+  }
+
   inline int put_string(unsigned char *o, const char *s)
   {
     uint32_t n = (uint32_t)strlen(s);
@@ -98,6 +111,8 @@ namespace ros
   inline int get_string(unsigned char *in, const char *&s)
   {
     uint32_t n; get_le(in, n);
+    if (input_end() && in + 4 > input_end()) { s = ""; return 4; }
+    n = bytes_left(in + 4, n);
     for (uint32_t k = 4; k < 4 + n; k++) in[k - 1] = in[k];
     in[3 + n] = 0;
     s = (const char *)(in + 3);

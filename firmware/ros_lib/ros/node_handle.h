@@ -315,14 +315,20 @@ namespace ros
             return SPIN_ERR;  // as rosserial_client: the caller's publications of this spin were not negotiated
           case rosserial_msgs::TopicInfo::ID_TIME: syncTime(data); return SPIN_OK;
           case rosserial_msgs::TopicInfo::ID_PARAMETER_REQUEST:
+            input_end() = data + decoder_.length();
             param_.deserialize(data);
+            input_end() = 0;
             param_received_ = true;
             return SPIN_OK;
           case rosserial_msgs::TopicInfo::ID_TX_STOP: configured_ = false; return SPIN_OK;
           default:
             if (topic >= FIRST_USER_TOPIC_ID && topic < FIRST_USER_TOPIC_ID + MAX_SUBSCRIBERS &&
                 subscribers_[topic - FIRST_USER_TOPIC_ID])
+            {
+              input_end() = data + decoder_.length();
               subscribers_[topic - FIRST_USER_TOPIC_ID]->callback(data);
+              input_end() = 0;
+            }
             return SPIN_OK;
         }
       }

@@ -181,6 +181,14 @@ def test_cpp_device_through_the_python_bridge(built):
         ros.subscribers["echo_in"](String(data="ping"))
         wait_for(lambda: ros.published.get("echo_out"))
         assert ros.published["echo_out"] == [String(data="echo: ping")]
+        # A String whose length field claims 2 GB (a corruption the checksum missed) is cut to its
+        # payload; the device (built with sanitizers) survives and keeps serving.
+        bridge.send(protocol.FIRST_USER_TOPIC_ID, b"\xff\xff\xff\x7fabc")  # echo_in: the device's first subscriber
+        wait_for(lambda: len(ros.published["echo_out"]) == 2)
+        assert ros.published["echo_out"][1] == String(data="echo: abc")
+        ros.subscribers["echo_in"](String(data="pong"))
+        wait_for(lambda: len(ros.published["echo_out"]) == 3)
+        assert ros.published["echo_out"][2] == String(data="echo: pong")
 
         response = ros.servers["mower_state"](MowerStateRequest(mask=6, start=True))
         assert response == MowerStateResponse(accepted=True, state=6, message="served by C++")
@@ -285,6 +293,7 @@ int main() {{
   unsigned length;
   while (scanf("%127s %u", type, &length) == 2) {{
     for (unsigned k = 0; k < length; k++) {{ unsigned b; if (scanf("%2x", &b) != 1) return 2; in[k] = (unsigned char)b; }}
+    ros::input_end() = in + length;  // as the NodeHandle does around its callbacks
     int n = dispatch(type);
     printf("%d ", n);
     for (int k = 0; k < n; k++) printf("%02x", out[k]);
@@ -304,7 +313,15 @@ int main() {{
             data = serialize(random_message(cls, rng))
             cases.append((type_name, data))
             lines.append(f"{type_name} {len(data)} {data.hex() or '00'}")
+    # Then garbage: random bytes, and the valid payloads with a corrupted byte. The answers are
+    # not checked, only that the sanitized build neither crashes nor touches memory it must not.
+    for type_name, data in list(cases):
+        damaged = bytearray(data or b"\x00")
+        damaged[rng.randrange(len(damaged))] = rng.choice([0xFF, 0x7F, 0x80, rng.randrange(256)])
+        for junk in (bytes(damaged), rng.randbytes(rng.randrange(1, 64))):
+            lines.append(f"{type_name} {len(junk)} {junk.hex()}")
     result = subprocess.run([str(binary)], input="\n".join(lines) + "\n", capture_output=True, text=True, check=True)
+    assert len(result.stdout.split("\n")) == len(lines) + 1
     answers = result.stdout.split("\n")[:len(cases)]
     assert len(answers) == len(cases)
     for (type_name, data), answer in zip(cases, answers):

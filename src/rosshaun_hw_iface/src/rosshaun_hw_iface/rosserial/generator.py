@@ -105,6 +105,7 @@ def message_class(spec, class_name, type_name, md5):
                     f"  {_put(base, f'this->{name}[i]')}", "}"]
             deser += [f"uint32_t {name}_lengthT;",
                       f"offset += ros::get(inbuffer + offset, {name}_lengthT);",
+                      f"{name}_lengthT = ros::bytes_left(inbuffer + offset, {name}_lengthT);  // each element takes a byte or more",
                       f"if ({name}_lengthT > this->{name}_capacity) {{",
                       f"  this->{name} = (_{name}_type*)realloc((void*)this->{name}, {name}_lengthT * sizeof(_{name}_type));",
                       f"  const _{name}_type fresh = _{name}_type();",
