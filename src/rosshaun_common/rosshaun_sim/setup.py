@@ -3,4 +3,5 @@ from setuptools import setup
 
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=["rosshaun_sim"], package_dir={"": "src"}))
+setup(**generate_distutils_setup(packages=["rosshaun_sim", "rosshaun_sim.devices"], package_dir={"": "src"},
+                                 package_data={"rosshaun_sim": ["worlds/*.yaml"]}))

@@ -1,0 +1,1 @@
+"""Serial devices of the simulated robot on pseudo-terminals (see base.py)."""

@@ -1,0 +1,219 @@
+"""Differential-drive physics of Rosshaun: two stepper-driven wheels and a caster.
+
+Input: commanded wheel angular velocities [rad/s] (what the Mega turns into step rates).
+Output: the true pose of base_link in the map frame, the true wheel rotation, the steps the
+controller issued (its only odometry), the bumper contact.
+
+Error sources (all seeded, all configurable in :class:`RobotNoise`; ``RobotNoise.none()`` gives
+exact kinematics):
+
+* unequal wheel radii: each wheel's true radius is ``r * (1 + e)``;
+* step loss under hard acceleration: a stepper follows its step rate only up to
+  ``max_wheel_accel``; beyond it the wheel lags the commanded rate and the difference is steps
+  issued (and counted) but never turned;
+* longitudinal slip on grass growing with wetness, with a slowly varying random part per wheel;
+* turn slip: in turns the tyres and caster scrub, so the body turns less than the wheel speeds
+  say; the loss grows with wetness and has a random part.
+
+Collisions: the footprint (chassis, wheels and bumper bar) may not overlap any obstacle taller
+than ``climb_height``; a blocked move is cut at the contact (bisection), the wheels keep
+turning. The bumper closes when an obstacle taller than the bumper's height above the ground
+touches the bar.
+"""
+import math
+from dataclasses import dataclass
+from typing import Optional, Tuple
+
+import numpy as np
+
+from .world import Pose2D
+
+
+@dataclass(frozen=True)
+class RobotNoise:
+    """Error model of the drive. Fractions are dimensionless, angles in rad, rates per second."""
+    radius_error_std: float = 0.0006     # std of each wheel's relative radius error, drawn once
+    radius_error: Optional[Tuple[float, float]] = None   # (left, right) relative errors; overrides the draw
+    max_wheel_accel: float = 8.0         # wheel acceleration the steppers follow without step loss [rad/s^2]
+    slip_dry: float = 0.01               # mean longitudinal slip on dry grass
+    slip_wet: float = 0.03               # extra longitudinal slip on fully wet grass
+    slip_noise: float = 0.006            # std of the random part of each wheel's slip
+    slip_noise_tau: float = 2.0          # correlation time of the random slip [s]
+    turn_slip_dry: float = 0.025         # fraction of the commanded yaw rate lost in turns, dry grass
+    turn_slip_wet: float = 0.03          # extra fraction lost on fully wet grass
+    turn_slip_noise: float = 0.01        # std of the random part of the turn slip
+
+    @classmethod
+    def none(cls) -> "RobotNoise":
+        """Ideal kinematics: equal nominal radii, no step loss, no slip."""
+        return cls(radius_error_std=0.0, radius_error=(0.0, 0.0), max_wheel_accel=math.inf, slip_dry=0.0,
+                   slip_wet=0.0, slip_noise=0.0, turn_slip_dry=0.0, turn_slip_wet=0.0, turn_slip_noise=0.0)
+
+    def validate(self):
+        for name in ("radius_error_std", "slip_dry", "slip_wet", "slip_noise", "turn_slip_dry",
+                     "turn_slip_wet", "turn_slip_noise"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and 0.0 <= v < 0.5):
+                raise ValueError(f"RobotNoise.{name}: must be in [0, 0.5), got {v!r}")
+        if not self.max_wheel_accel > 0:
+            raise ValueError(f"RobotNoise.max_wheel_accel: must be > 0, got {self.max_wheel_accel!r}")
+        if not self.slip_noise_tau > 0:
+            raise ValueError(f"RobotNoise.slip_noise_tau: must be > 0, got {self.slip_noise_tau!r}")
+
+
+def box_overlaps(geometry, pose: Pose2D, x0: float, x1: float, y0: float, y1: float) -> bool:
+    """Whether the box [x0, x1] x [y0, y1] in the frame of ``pose`` overlaps any segment or circle."""
+    c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+    if len(geometry.seg_a):
+        # segment endpoints into the box frame, then Liang-Barsky clipping against the box
+        ax = geometry.seg_a[:, 0] - pose.x
+        ay = geometry.seg_a[:, 1] - pose.y
+        bx = geometry.seg_b[:, 0] - pose.x
+        by = geometry.seg_b[:, 1] - pose.y
+        px, py = c * ax + s * ay, -s * ax + c * ay
+        qx, qy = c * bx + s * by, -s * bx + c * by
+        tmin = np.zeros(len(px))
+        tmax = np.ones(len(px))
+        inside = np.ones(len(px), dtype=bool)
+        for p, q, lo, hi in ((px, qx, x0, x1), (py, qy, y0, y1)):
+            d = q - p
+            flat = np.abs(d) < 1e-12
+            inside &= ~(flat & ((p < lo) | (p > hi)))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t1 = np.where(flat, -np.inf, (lo - p) / d)
+                t2 = np.where(flat, np.inf, (hi - p) / d)
+            tmin = np.maximum(tmin, np.minimum(t1, t2))
+            tmax = np.minimum(tmax, np.maximum(t1, t2))
+        if np.any(inside & (tmin <= tmax)):
+            return True
+    if len(geometry.circ_center):
+        dx = geometry.circ_center[:, 0] - pose.x
+        dy = geometry.circ_center[:, 1] - pose.y
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        nx = np.clip(lx, x0, x1) - lx
+        ny = np.clip(ly, y0, y1) - ly
+        if np.any(nx * nx + ny * ny < geometry.circ_radius ** 2):
+            return True
+    return False
+
+
+class Robot:
+    """The simulated robot. Create with dimensions (``load_dimensions()``), a world's geometry,
+    a start pose, a :class:`RobotNoise` and a numpy Generator; then call :meth:`step`.
+
+    Attributes read by the rest of the sim (units SI):
+      ``pose`` (Pose2D, base_link in map), ``v``, ``omega`` (true body twist [m/s], [rad/s]),
+      ``wheel_speed`` (true wheel angular velocities (left, right) [rad/s]),
+      ``wheel_angle`` (true cumulative wheel rotation (left, right) [rad]),
+      ``commanded`` (commanded wheel speeds [rad/s]), ``issued_steps`` (float microsteps issued per
+      wheel, what the step-counting ISR sees), ``bumper_closed``, ``blocked`` (last move cut by a
+      collision), ``wheel_radius`` (true radii (left, right) [m]), ``wetness`` (0..1).
+    """
+
+    def __init__(self, dims, geometry, start: Pose2D, noise: RobotNoise = RobotNoise(), rng=None,
+                 wetness: float = 0.0, climb_height: float = 0.03):
+        noise.validate()
+        self.dims = dims
+        self.noise = noise
+        self.rng = rng if rng is not None else np.random.default_rng(0)
+        self.wetness = float(wetness)
+        d = dims.drive
+        if noise.radius_error is not None:
+            err = np.asarray(noise.radius_error, dtype=float)
+        else:
+            err = self.rng.normal(0.0, noise.radius_error_std, 2)
+        self.wheel_radius = d.wheel_radius * (1.0 + err)
+        self.steps_per_radian = d.steps_per_wheel_rev / (2.0 * math.pi)
+        ch = dims.chassis
+        half_width = max(ch.width / 2.0, (d.wheel_separation + d.wheel_width) / 2.0, dims.bumper.width / 2.0)
+        self.footprint = (ch.x - ch.length / 2.0, max(ch.x + ch.length / 2.0, dims.bumper.x), -half_width, half_width)
+        bw = dims.bumper.width / 2.0
+        self.bumper_box = (dims.bumper.x - 0.02, dims.bumper.x + 0.003, -bw, bw)
+        self._collide = geometry.taller_than(climb_height)
+        self._bump = geometry.taller_than(dims.bumper.height_above_ground)
+        self.pose = start
+        self.v = 0.0
+        self.omega = 0.0
+        self.commanded = np.zeros(2)
+        self.wheel_speed = np.zeros(2)
+        self.wheel_angle = np.zeros(2)
+        self.issued_steps = np.zeros(2)
+        self.lost_steps = np.zeros(2)
+        self._slip_noise = np.zeros(2)
+        self._turn_noise = 0.0
+        self.blocked = False
+        self.bumper_closed = self.bumper_touching(start)
+
+    def set_wheel_speeds(self, left: float, right: float):
+        """Command wheel angular velocities [rad/s], clipped to the steppers' max_wheel_speed."""
+        m = self.dims.drive.max_wheel_speed
+        self.commanded = np.clip(np.array([left, right], dtype=float), -m, m)
+
+    def collides(self, pose: Pose2D) -> bool:
+        return box_overlaps(self._collide, pose, *self.footprint)
+
+    def bumper_touching(self, pose: Pose2D) -> bool:
+        return box_overlaps(self._bump, pose, *self.bumper_box)
+
+    def step(self, dt: float):
+        """Advance the physics by ``dt`` seconds (keep dt <= 0.02 s so collisions are not tunnelled)."""
+        n = self.noise
+        self.issued_steps += self.commanded * dt * self.steps_per_radian
+        max_dw = n.max_wheel_accel * dt
+        dw = np.clip(self.commanded - self.wheel_speed, -max_dw, max_dw)
+        self.wheel_speed = self.wheel_speed + dw
+        self.lost_steps += (self.commanded - self.wheel_speed) * dt * self.steps_per_radian
+        self.wheel_angle += self.wheel_speed * dt
+
+        if n.slip_noise > 0 or n.turn_slip_noise > 0:
+            a = math.exp(-dt / n.slip_noise_tau)
+            k = math.sqrt(1.0 - a * a)
+            z = self.rng.standard_normal(3)
+            self._slip_noise = a * self._slip_noise + k * n.slip_noise * z[:2]
+            self._turn_noise = a * self._turn_noise + k * n.turn_slip_noise * z[2]
+        slip = n.slip_dry + n.slip_wet * self.wetness + self._slip_noise
+        ground = self.wheel_speed * self.wheel_radius * (1.0 - slip)
+        v = 0.5 * (ground[0] + ground[1])
+        turn_loss = n.turn_slip_dry + n.turn_slip_wet * self.wetness + self._turn_noise
+        omega = (ground[1] - ground[0]) / self.dims.drive.wheel_separation * (1.0 - turn_loss)
+
+        new = _advance(self.pose, v, omega, dt)
+        self.blocked = False
+        if self.collides(new):
+            self.blocked = True
+            lo, hi = 0.0, 1.0
+            for _ in range(8):
+                mid = 0.5 * (lo + hi)
+                if self.collides(_advance(self.pose, v, omega, dt * mid)):
+                    hi = mid
+                else:
+                    lo = mid
+            new = _advance(self.pose, v, omega, dt * lo)
+            v, omega = v * lo, omega * lo
+        self.pose = new
+        self.v, self.omega = v, omega
+        self.bumper_closed = self.bumper_touching(new)
+
+
+def _advance(p: Pose2D, v: float, omega: float, dt: float) -> Pose2D:
+    """Exact integration of a constant twist over dt (arc of a circle)."""
+    dth = omega * dt
+    if abs(dth) < 1e-9:
+        dx, dy = v * dt * math.cos(p.yaw + 0.5 * dth), v * dt * math.sin(p.yaw + 0.5 * dth)
+    else:
+        r = v / omega
+        dx = r * (math.sin(p.yaw + dth) - math.sin(p.yaw))
+        dy = -r * (math.cos(p.yaw + dth) - math.cos(p.yaw))
+    yaw = math.atan2(math.sin(p.yaw + dth), math.cos(p.yaw + dth))
+    return Pose2D(p.x + dx, p.y + dy, yaw)
+
+
+def integrate_steps(pose: Pose2D, d_left_steps: float, d_right_steps: float, dims) -> Pose2D:
+    """Dead reckoning from step-count increments with the nominal dimensions (what the
+    interface node's odometry does); used by the fidelity tests."""
+    d = dims.drive
+    sl = d_left_steps * d.metres_per_step
+    sr = d_right_steps * d.metres_per_step
+    ds = 0.5 * (sl + sr)
+    dth = (sr - sl) / d.wheel_separation
+    return _advance(pose, ds, dth, 1.0)

@@ -1,0 +1,391 @@
+"""Sensor physics, as the device emulators call it. SI units; ranges in metres, 0 = no return.
+
+* :class:`SharpIR` - Sharp GP2Y0A710K0F on the 3sd turret: true range -> output voltage through
+  the thesis's calibrated curve ``V = 163.994036 / L_cm + 1.000759`` (SPEC 4.2.2), a small
+  short-reading bias (the thesis measured -1..-2 %), voltage noise growing with sunlight, the
+  fold-over below 0.4 m (the voltage falls again, so a close object reads as a far one), no
+  return beyond 5.5 m, from glass, from mirrors, or at grazing incidence.
+* :class:`Ultrasonic` - a cone of rays; the nearest valid echo in the cone wins. Smooth surfaces
+  reflect specularly: an echo returns only while the surface normal is within
+  ``max_incidence`` of the cone axis (the thesis: objects turned 30 deg are missed); foliage,
+  bark and fabric scatter and always return. Dropouts, range noise, false echoes off droplets in
+  humid air, ground echoes over grass. Used for the turret's two sensors (15 deg) and the four
+  SRF02 on the front bar.
+* :class:`ImuModel` - Razor 9DOF: gyro with noise and random-walk bias, accelerometer, the
+  on-board DCM yaw with slow drift and (switchable) the thesis's yaw jumps while the motors run.
+* :class:`LidarLite` - the proposed upgrade: 40 m, 1 cm resolution, +/-2.5 cm noise.
+* :class:`Gnss` - the proposed RTK-GNSS: fixed / float / no fix with noise and Markov outages.
+
+:class:`SensorSuite` binds them to a :class:`~rosshaun_sim.simulation.Simulation` (``sim.sensors``)
+and places them on the robot with the dimensions of rosshaun_description.
+"""
+import math
+from dataclasses import dataclass, field
+from typing import Dict, NamedTuple, Optional, Tuple
+
+import numpy as np
+
+from .raycast import angle_to_normal, cast_rays, cone_angles
+from .world import SURFACE_INDEX
+
+GRAVITY = 9.80665
+_NO_IR = np.array([SURFACE_INDEX["glass"], SURFACE_INDEX["mirror"]])
+_DIFFUSE = np.array([SURFACE_INDEX["foliage"], SURFACE_INDEX["bark"], SURFACE_INDEX["fabric"]])
+
+
+# ----------------------------------------------------------------------------------- Sharp IR
+
+@dataclass(frozen=True)
+class SharpConfig:
+    curve_a: float = 1.63994036     # V*m: V = a / L + b (thesis: 163.994036 V*cm)
+    curve_b: float = 1.000759       # V
+    fold_range: float = 0.4         # below this the output falls again (fold-over) [m]
+    max_range: float = 5.5          # no return beyond [m]
+    output_max: float = 3.3         # the sensor's output swing [V]
+    no_return_voltage: float = 0.9  # output with nothing in range (below curve_b: no valid distance) [V]
+    range_bias: float = -0.015      # relative reading error (thesis: -1..-2 % up to 4.8 m)
+    noise: float = 0.006            # voltage noise std [V]
+    sun_noise: float = 0.05         # extra voltage noise std at full sun, outdoors [V]
+    max_incidence: float = math.radians(75.0)   # no return at more grazing incidence [rad]
+    invalid_above: float = 3.0      # voltages above this give no distance (thesis) [V]
+
+
+class SharpIR:
+    def __init__(self, config: SharpConfig = SharpConfig()):
+        self.config = config
+
+    def curve(self, ranges) -> np.ndarray:
+        """Noise-free output voltage for true ranges [m] (no return handling)."""
+        c = self.config
+        r = np.maximum(np.asarray(ranges, dtype=float), 1e-6)
+        v_fold = c.curve_a / c.fold_range + c.curve_b
+        v = np.where(r >= c.fold_range, c.curve_a / r + c.curve_b, v_fold * r / c.fold_range)
+        return np.minimum(v, c.output_max)
+
+    def voltage(self, hits, sun: float, rng) -> np.ndarray:
+        """Output voltage [V] for :class:`~rosshaun_sim.raycast.RayHits` of the IR beam."""
+        c = self.config
+        true = np.where(np.isfinite(hits.ranges), hits.ranges, c.max_range * 10)
+        seen = (hits.surface >= 0) & ~np.isin(hits.surface, _NO_IR) & (true <= c.max_range)
+        seen &= np.nan_to_num(hits.incidence, nan=math.pi) <= c.max_incidence
+        v = np.where(seen, self.curve(true * (1.0 + c.range_bias)), c.no_return_voltage)
+        sigma = math.hypot(c.noise, c.sun_noise * sun)
+        return np.clip(v + rng.normal(0.0, sigma, v.shape), 0.0, c.output_max)
+
+    def distance(self, voltage) -> np.ndarray:
+        """The firmware's conversion: L = a / (V - b) [m]; 0 where V is above ``invalid_above``,
+        at or below the voltage of ``max_range``, i.e. where the curve gives no distance."""
+        c = self.config
+        v = np.asarray(voltage, dtype=float)
+        v_min = c.curve_a / c.max_range + c.curve_b
+        ok = (v <= c.invalid_above) & (v >= v_min)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            d = c.curve_a / (v - c.curve_b)
+        return np.where(ok, d, 0.0)
+
+
+# --------------------------------------------------------------------------------- ultrasonic
+
+@dataclass(frozen=True)
+class UltrasonicConfig:
+    opening: float = math.radians(15.0)    # full cone opening [rad]
+    rays: int = 7                          # rays sampled across the cone
+    min_range: float = 0.02                # [m]
+    max_range: float = 4.0                 # [m]
+    max_incidence: float = math.radians(30.0)   # specular surfaces: max angle of the normal to the cone axis [rad]
+    noise: float = 0.01                    # range noise std [m] ...
+    noise_relative: float = 0.01           # ... plus this fraction of the range
+    dropout: float = 0.02                  # probability of no echo at all
+    false_echo_rate: float = 0.15          # probability of an echo off droplets at humidity 1
+    false_echo_max: float = 1.0            # droplet echoes come from up to this range [m]
+    ground_echo_range: float = 1.2         # outdoors, grass echoes from beyond about this range [m]
+    ground_echo_prob: float = 0.3          # probability of a grass echo when nothing nearer answers
+
+
+def srf02_config(dims) -> UltrasonicConfig:
+    """SRF02 front bar sensors with the cone and range limits of robot.yaml."""
+    s = dims.srf02
+    return UltrasonicConfig(opening=s.field_of_view, rays=9, min_range=s.min_range, max_range=s.max_range,
+                            ground_echo_range=2.0, ground_echo_prob=0.1)
+
+
+class Ultrasonic:
+    def __init__(self, config: UltrasonicConfig = UltrasonicConfig()):
+        self.config = config
+
+    def measure(self, geometry, origin, axis: float, height: float, humidity: float, outdoor: bool,
+                rng) -> float:
+        """One ping from ``origin`` (x, y) along map heading ``axis`` at ``height`` [m]: range [m], 0 = no echo."""
+        return float(self.measure_many(geometry, np.asarray(origin, dtype=float)[None, :], np.array([axis]),
+                                       height, humidity, outdoor, rng)[0])
+
+    def measure_many(self, geometry, origins, axes, height: float, humidity: float, outdoor: bool,
+                     rng) -> np.ndarray:
+        """Pings of several sensors at once: ``origins`` (S, 2), ``axes`` (S,). Returns (S,) ranges, 0 = no echo."""
+        c = self.config
+        s = len(axes)
+        offsets = cone_angles(0.0, c.opening, c.rays)
+        angles = (np.asarray(axes, dtype=float)[:, None] + offsets[None, :]).ravel()
+        ray_origins = np.repeat(origins, c.rays, axis=0)
+        hits = cast_rays(geometry, ray_origins, angles, c.max_range, height)
+        # a specular surface answers only while its normal at the hit is within max_incidence of
+        # the cone axis (sound hitting it more obliquely is reflected away from the sensor)
+        axis_inc = np.nan_to_num(angle_to_normal(np.repeat(axes, c.rays), hits.normal), nan=math.pi)
+        axis_inc = axis_inc.reshape(s, c.rays)
+        diffuse = np.isin(hits.surface, _DIFFUSE).reshape(s, c.rays)
+        valid = hits.hit.reshape(s, c.rays) & (diffuse | (axis_inc <= c.max_incidence))
+        ranges = np.where(valid, hits.ranges.reshape(s, c.rays), np.inf).min(axis=1)
+        ranges = np.where(ranges < c.min_range, c.min_range, ranges)
+        if outdoor:
+            ground = rng.random(s) < c.ground_echo_prob
+            ground_r = c.ground_echo_range + rng.exponential(0.3, s)
+            ranges = np.where(ground & (ground_r < ranges) & (ground_r <= c.max_range), ground_r, ranges)
+        false = rng.random(s) < c.false_echo_rate * humidity
+        false_r = rng.uniform(c.min_range, c.false_echo_max, s)
+        ranges = np.where(false & (false_r < ranges), false_r, ranges)
+        ranges = ranges + rng.normal(0.0, 1.0, s) * (c.noise + c.noise_relative * np.where(np.isfinite(ranges), ranges, 0))
+        ranges = np.where(rng.random(s) < c.dropout, np.inf, ranges)
+        return np.where(np.isfinite(ranges) & (ranges <= c.max_range), np.maximum(ranges, c.min_range), 0.0)
+
+
+# ---------------------------------------------------------------------------------------- IMU
+
+@dataclass(frozen=True)
+class ImuConfig:
+    gyro_noise: float = 0.003            # gyro white noise std per sample [rad/s]
+    gyro_bias_std: float = 0.004         # initial gyro bias std [rad/s]
+    gyro_bias_walk: float = 0.0004       # gyro bias random walk [rad/s/sqrt(s)]
+    accel_noise: float = 0.05            # accelerometer noise std [m/s^2]
+    yaw_drift_tau: float = 60.0          # the DCM's magnetometer pulls the yaw error back with this time constant [s]
+    yaw_jumps: bool = False              # the thesis's yaw jumps while the motors are powered
+    yaw_jump_rate: float = 0.05          # jumps per second while the wheels turn
+    yaw_jump_std: float = 0.6            # size of a jump [rad]
+
+
+class ImuReading(NamedTuple):
+    yaw: float                 # on-board DCM orientation [rad] (REP 103: yaw about z, ccw)
+    pitch: float
+    roll: float
+    gyro: Tuple[float, float, float]      # angular velocity in the IMU frame [rad/s]
+    accel: Tuple[float, float, float]     # specific force in the IMU frame [m/s^2] (+g on z at rest)
+
+
+class ImuModel:
+    def __init__(self, config: ImuConfig, rng):
+        self.config = config
+        self.rng = rng
+        self.gyro_bias = rng.normal(0.0, config.gyro_bias_std, 3)
+        self.yaw_error = 0.0
+        self._last_v = 0.0
+        self._accel_x = 0.0
+        self._v = 0.0
+        self._omega = 0.0
+
+    def step(self, dt: float, v: float, omega: float, motors_on: bool):
+        c = self.config
+        self.gyro_bias = self.gyro_bias + self.rng.normal(0.0, c.gyro_bias_walk * math.sqrt(dt), 3)
+        self.yaw_error += self.gyro_bias[2] * dt - self.yaw_error * dt / c.yaw_drift_tau
+        if c.yaw_jumps and motors_on and self.rng.random() < c.yaw_jump_rate * dt:
+            self.yaw_error += self.rng.normal(0.0, c.yaw_jump_std)
+        self._accel_x = (v - self._last_v) / dt
+        self._last_v = v
+        self._omega, self._v = omega, v
+
+    def reading(self, true_yaw: float) -> ImuReading:
+        c, r = self.config, self.rng
+        yaw = true_yaw + self.yaw_error
+        gyro = np.array([0.0, 0.0, self._omega]) + self.gyro_bias + r.normal(0.0, c.gyro_noise, 3)
+        accel = np.array([self._accel_x, self._v * self._omega, GRAVITY])
+        accel = accel + r.normal(0.0, c.accel_noise, 3)
+        return ImuReading(math.atan2(math.sin(yaw), math.cos(yaw)), 0.0, 0.0, tuple(gyro), tuple(accel))
+
+
+# ------------------------------------------------------------------------------ LIDAR-Lite v3
+
+@dataclass(frozen=True)
+class LidarLiteConfig:
+    max_range: float = 40.0        # [m]
+    min_range: float = 0.05        # [m]
+    noise: float = 0.025           # range noise std [m] (datasheet +/-2.5 cm)
+    resolution: float = 0.01       # [m]
+    max_incidence: float = math.radians(80.0)
+
+
+class LidarLite:
+    def __init__(self, config: LidarLiteConfig = LidarLiteConfig()):
+        self.config = config
+
+    def ranges(self, geometry, origin, angles, height: float, rng) -> np.ndarray:
+        """Ranges [m] along map headings ``angles``; 0 = no return (mirrors, out of range).
+        The laser passes through glass."""
+        c = self.config
+        hits = cast_rays(geometry, origin, angles, c.max_range, height, skip_surfaces=[SURFACE_INDEX["glass"]])
+        ok = hits.hit & (hits.surface != SURFACE_INDEX["mirror"])
+        ok &= np.nan_to_num(hits.incidence, nan=math.pi) <= c.max_incidence
+        r = hits.ranges + rng.normal(0.0, c.noise, len(hits.ranges))
+        r = np.round(r / c.resolution) * c.resolution
+        return np.where(ok & (r >= c.min_range), np.minimum(r, c.max_range), 0.0)
+
+
+# ------------------------------------------------------------------------------------ RTK GNSS
+
+@dataclass(frozen=True)
+class GnssConfig:
+    fixed_std: float = 0.02          # horizontal std with an RTK fixed solution [m]
+    float_std: float = 0.4           # horizontal std with a float solution [m]
+    mean_fixed_time: float = 120.0   # mean time in RTK fixed before degrading [s]
+    mean_float_time: float = 20.0    # mean time in float before recovering or losing the fix [s]
+    mean_outage_time: float = 10.0   # mean duration of an outage [s]
+
+
+class GnssFix(NamedTuple):
+    status: str            # "rtk_fixed", "float" or "no_fix"
+    x: float               # map frame [m] (nan without fix)
+    y: float
+    latitude: float        # WGS84 [deg] (nan without fix or without a world datum)
+    longitude: float
+    std: float             # horizontal standard deviation [m] (nan without fix)
+
+
+class Gnss:
+    STATES = ("rtk_fixed", "float", "no_fix")
+
+    def __init__(self, config: GnssConfig, rng, datum: Optional[Tuple[float, float]]):
+        self.config = config
+        self.rng = rng
+        self.datum = datum
+        self.status = "rtk_fixed"
+
+    def step(self, dt: float):
+        c, r = self.config, self.rng
+        if self.status == "rtk_fixed":
+            if r.random() < dt / c.mean_fixed_time:
+                self.status = "float" if r.random() < 0.6 else "no_fix"
+        elif self.status == "float":
+            if r.random() < dt / c.mean_float_time:
+                self.status = "rtk_fixed" if r.random() < 0.7 else "no_fix"
+        elif r.random() < dt / c.mean_outage_time:
+            self.status = "float"
+
+    def fix(self, x: float, y: float) -> GnssFix:
+        if self.status == "no_fix":
+            return GnssFix("no_fix", math.nan, math.nan, math.nan, math.nan, math.nan)
+        std = self.config.fixed_std if self.status == "rtk_fixed" else self.config.float_std
+        fx, fy = x + self.rng.normal(0.0, std), y + self.rng.normal(0.0, std)
+        lat = lon = math.nan
+        if self.datum is not None:
+            earth = 6378137.0
+            lat = self.datum[0] + math.degrees(fy / earth)
+            lon = self.datum[1] + math.degrees(fx / (earth * math.cos(math.radians(self.datum[0]))))
+        return GnssFix(self.status, fx, fy, lat, lon, std)
+
+
+# ----------------------------------------------------------------------------------- the suite
+
+@dataclass(frozen=True)
+class SensorConfig:
+    sharp: SharpConfig = field(default_factory=SharpConfig)
+    turret_ultrasonic: UltrasonicConfig = field(default_factory=UltrasonicConfig)
+    srf02: Optional[UltrasonicConfig] = None     # None: from robot.yaml (srf02_config)
+    imu: ImuConfig = field(default_factory=ImuConfig)
+    lidar_lite: LidarLiteConfig = field(default_factory=LidarLiteConfig)
+    gnss: GnssConfig = field(default_factory=GnssConfig)
+
+
+class TurretSample(NamedTuple):
+    ir_voltage: float      # Sharp output [V]
+    ir_range: float        # the thesis's conversion of that voltage [m], 0 = no distance
+    us_left: float         # left ultrasonic (+22 deg) [m], 0 = no echo
+    us_right: float        # right ultrasonic (-22 deg) [m], 0 = no echo
+
+
+class SensorSuite:
+    """All sensors of one simulation, placed with robot.yaml. Turret angles are in laser_link
+    (0 = straight ahead, positive = left), in radians."""
+
+    def __init__(self, sim, config: SensorConfig = SensorConfig()):
+        self.sim = sim
+        self.configure(config)
+
+    def configure(self, config: SensorConfig):
+        sim = self.sim
+        self.config = config
+        self.sharp = SharpIR(config.sharp)
+        self.turret_ultrasonic = Ultrasonic(config.turret_ultrasonic)
+        self.srf02 = Ultrasonic(config.srf02 or srf02_config(sim.dims))
+        self.imu = ImuModel(config.imu, sim.rng)
+        self.lidar_lite = LidarLite(config.lidar_lite)
+        self.gnss = Gnss(config.gnss, sim.rng, sim.world.datum)
+        names = list(sim.dims.srf02.sensors)
+        self.srf02_names = names
+        self._srf_xy = np.array([[sim.dims.srf02.sensors[n].x, sim.dims.srf02.sensors[n].y] for n in names])
+        self._srf_yaw = np.array([sim.dims.srf02.sensors[n].yaw for n in names])
+
+    def step(self, dt: float):
+        r = self.sim.robot
+        self.imu.step(dt, r.v, r.omega, bool(np.any(r.commanded != 0)))
+        self.gnss.step(dt)
+
+    def _to_map(self, bx: float, by: float):
+        p = self.sim.robot.pose
+        c, s = math.cos(p.yaw), math.sin(p.yaw)
+        return p.x + c * bx - s * by, p.y + s * bx + c * by
+
+    def turret_origin(self):
+        """(x, y) of the turret axis in the map frame [m]."""
+        t = self.sim.dims.turret
+        return self._to_map(t.x, t.y)
+
+    def ir_voltage(self, turret_angle: float) -> float:
+        sim, t = self.sim, self.sim.dims.turret
+        hits = cast_rays(sim.world.geometry, self.turret_origin(), [sim.robot.pose.yaw + turret_angle],
+                         self.sharp.config.max_range * 1.5, t.height_above_ground)
+        return float(self.sharp.voltage(hits, self._sun(), sim.rng)[0])
+
+    def turret_ultrasonic_ranges(self, turret_angle: float):
+        """(left, right) ranges [m] of the turret's two ultrasonic sensors, 0 = no echo."""
+        sim, t = self.sim, self.sim.dims.turret
+        yaw = sim.robot.pose.yaw + turret_angle
+        o = np.array(self.turret_origin())
+        env = sim.world.environment
+        r = self.turret_ultrasonic.measure_many(sim.world.geometry, np.vstack([o, o]),
+                                                np.array([yaw + t.ultrasonic_offset, yaw - t.ultrasonic_offset]),
+                                                t.height_above_ground, env.humidity, env.outdoor, sim.rng)
+        return float(r[0]), float(r[1])
+
+    def turret_sample(self, turret_angle: float) -> TurretSample:
+        """What the Nano measures at one turret position: IR voltage and both ultrasonic ranges."""
+        v = self.ir_voltage(turret_angle)
+        left, right = self.turret_ultrasonic_ranges(turret_angle)
+        return TurretSample(v, float(self.sharp.distance(v)), left, right)
+
+    def srf02_ranges(self, names=None) -> Dict[str, float]:
+        """Ranges [m] of the SRF02 front sensors (all four, or ``names``), 0 = no echo."""
+        sim = self.sim
+        idx = [self.srf02_names.index(n) for n in (names or self.srf02_names)]
+        p = sim.robot.pose
+        c, s = math.cos(p.yaw), math.sin(p.yaw)
+        xy = self._srf_xy[idx]
+        origins = np.column_stack([p.x + c * xy[:, 0] - s * xy[:, 1], p.y + s * xy[:, 0] + c * xy[:, 1]])
+        env = sim.world.environment
+        r = self.srf02.measure_many(sim.world.geometry, origins, p.yaw + self._srf_yaw[idx],
+                                    sim.dims.srf02.height_above_ground, env.humidity, env.outdoor, sim.rng)
+        return {self.srf02_names[i]: float(v) for i, v in zip(idx, r)}
+
+    def imu_reading(self) -> ImuReading:
+        return self.imu.reading(self.sim.robot.pose.yaw)
+
+    def lidar_lite_ranges(self, turret_angles) -> np.ndarray:
+        """LIDAR-Lite v3 on the turret: ranges [m] at laser_link angles, 0 = no return."""
+        sim, t = self.sim, self.sim.dims.turret
+        return self.lidar_lite.ranges(sim.world.geometry, self.turret_origin(),
+                                      sim.robot.pose.yaw + np.asarray(turret_angles, dtype=float),
+                                      t.height_above_ground, sim.rng)
+
+    def gnss_fix(self) -> GnssFix:
+        p = self.sim.robot.pose
+        return self.gnss.fix(p.x, p.y)
+
+    def _sun(self) -> float:
+        env = self.sim.world.environment
+        return env.sun if env.outdoor else 0.0
