@@ -39,12 +39,13 @@ def _cross(ax, ay, bx, by):
 
 
 def cast_rays(geometry, origin, angles, max_range: float, sensor_height: float,
-              skip_surfaces=()) -> RayHits:
+              skip_surfaces=(), circles: bool = True) -> RayHits:
     """Cast rays from ``origin`` in the directions ``angles`` (map frame, radians).
 
     ``origin`` is one point (2,) or one point per ray (N, 2); ``angles`` is (N,). Obstacles whose
     top is at or below ``sensor_height`` [m] are not hit. Surfaces in ``skip_surfaces`` (indices)
-    are transparent: rays pass through them. Returns :class:`RayHits`.
+    are transparent: rays pass through them. ``circles=False`` casts against segments only.
+    Returns :class:`RayHits`.
     """
     angles = np.atleast_1d(np.asarray(angles, dtype=float))
     n = angles.shape[0]
@@ -87,7 +88,7 @@ def cast_rays(geometry, origin, angles, max_range: float, sensor_height: float,
 
     circ_keep = ~np.isin(g.circ_surface, skip_surfaces) if len(skip_surfaces) else slice(None)
     c, r = g.circ_center[circ_keep], g.circ_radius[circ_keep]
-    if len(c):
+    if circles and len(c):
         fx, fy = ox - c[:, 0][None, :], oy - c[:, 1][None, :]
         bq = fx * dx + fy * dy
         cq = fx * fx + fy * fy - (r * r)[None, :]

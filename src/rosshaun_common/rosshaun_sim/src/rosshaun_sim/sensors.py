@@ -127,7 +127,9 @@ class Ultrasonic:
         offsets = cone_angles(0.0, c.opening, c.rays)
         angles = (np.asarray(axes, dtype=float)[:, None] + offsets[None, :]).ravel()
         ray_origins = np.repeat(origins, c.rays, axis=0)
-        hits = cast_rays(geometry, ray_origins, angles, c.max_range, height)
+        # segments by rays sampled across the cone; circles (posts, trunks, table legs, too thin
+        # to be caught reliably between sampled rays) analytically below
+        hits = cast_rays(geometry, ray_origins, angles, c.max_range, height, circles=False)
         # a specular surface answers only while its normal at the hit is within max_incidence of
         # the cone axis (sound hitting it more obliquely is reflected away from the sensor)
         axis_inc = np.nan_to_num(angle_to_normal(np.repeat(axes, c.rays), hits.normal), nan=math.pi)
@@ -135,6 +137,17 @@ class Ultrasonic:
         diffuse = np.isin(hits.surface, _DIFFUSE).reshape(s, c.rays)
         valid = hits.hit.reshape(s, c.rays) & (diffuse | (axis_inc <= c.max_incidence))
         ranges = np.where(valid, hits.ranges.reshape(s, c.rays), np.inf).min(axis=1)
+        g = geometry.taller_than(height)
+        if len(g.circ_center):
+            # a convex round object returns its nearest point once any part of it is in the cone
+            dx = g.circ_center[None, :, 0] - origins[:, 0:1]
+            dy = g.circ_center[None, :, 1] - origins[:, 1:2]
+            dist = np.hypot(dx, dy)
+            off = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - np.asarray(axes)[:, None]))))
+            half_width = np.arcsin(np.clip(g.circ_radius[None, :] / np.maximum(dist, 1e-9), 0.0, 1.0))
+            inside = (off - half_width <= 0.5 * c.opening) & (dist - g.circ_radius[None, :] <= c.max_range)
+            circle_r = np.where(inside, np.maximum(dist - g.circ_radius[None, :], 0.0), np.inf).min(axis=1)
+            ranges = np.minimum(ranges, circle_r)
         ranges = np.where(ranges < c.min_range, c.min_range, ranges)
         if outdoor:
             ground = rng.random(s) < c.ground_echo_prob
