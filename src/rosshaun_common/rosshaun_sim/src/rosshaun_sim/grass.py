@@ -50,6 +50,8 @@ class GrassRaster:
         if self._last is not None:
             lx, ly = self._last
             dist = math.hypot(x - lx, y - ly)
+            if dist < 0.25 * self.resolution:
+                return  # too little motion to reach a new cell centre; wait for more
             n = int(dist / (0.5 * self.resolution))
             for k in range(1, n + 1):
                 f = k / (n + 1)

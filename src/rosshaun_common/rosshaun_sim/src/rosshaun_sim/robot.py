@@ -32,25 +32,25 @@ from .world import Pose2D
 @dataclass(frozen=True)
 class RobotNoise:
     """Error model of the drive. Fractions are dimensionless, angles in rad, rates per second."""
-    radius_error_std: float = 0.0006     # std of each wheel's relative radius error, drawn once
+    radius_tolerance: float = 0.0002     # each wheel's relative radius error, drawn uniformly in +/- this
     radius_error: Optional[Tuple[float, float]] = None   # (left, right) relative errors; overrides the draw
     max_wheel_accel: float = 8.0         # wheel acceleration the steppers follow without step loss [rad/s^2]
-    slip_dry: float = 0.01               # mean longitudinal slip on dry grass
-    slip_wet: float = 0.03               # extra longitudinal slip on fully wet grass
-    slip_noise: float = 0.006            # std of the random part of each wheel's slip
+    slip_dry: float = 0.005              # mean longitudinal slip on dry grass
+    slip_wet: float = 0.01               # extra longitudinal slip on fully wet grass
+    slip_noise: float = 0.0007           # std of the random part of each wheel's slip (x (1 + wetness))
     slip_noise_tau: float = 2.0          # correlation time of the random slip [s]
-    turn_slip_dry: float = 0.025         # fraction of the commanded yaw rate lost in turns, dry grass
-    turn_slip_wet: float = 0.03          # extra fraction lost on fully wet grass
-    turn_slip_noise: float = 0.01        # std of the random part of the turn slip
+    turn_slip_dry: float = 0.018         # fraction of the commanded yaw rate lost in turns, dry grass
+    turn_slip_wet: float = 0.02          # extra fraction lost on fully wet grass
+    turn_slip_noise: float = 0.003       # std of the random part of the turn slip
 
     @classmethod
     def none(cls) -> "RobotNoise":
         """Ideal kinematics: equal nominal radii, no step loss, no slip."""
-        return cls(radius_error_std=0.0, radius_error=(0.0, 0.0), max_wheel_accel=math.inf, slip_dry=0.0,
+        return cls(radius_tolerance=0.0, radius_error=(0.0, 0.0), max_wheel_accel=math.inf, slip_dry=0.0,
                    slip_wet=0.0, slip_noise=0.0, turn_slip_dry=0.0, turn_slip_wet=0.0, turn_slip_noise=0.0)
 
     def validate(self):
-        for name in ("radius_error_std", "slip_dry", "slip_wet", "slip_noise", "turn_slip_dry",
+        for name in ("radius_tolerance", "slip_dry", "slip_wet", "slip_noise", "turn_slip_dry",
                      "turn_slip_wet", "turn_slip_noise"):
             v = getattr(self, name)
             if not (math.isfinite(v) and 0.0 <= v < 0.5):
@@ -121,61 +121,102 @@ class Robot:
         if noise.radius_error is not None:
             err = np.asarray(noise.radius_error, dtype=float)
         else:
-            err = self.rng.normal(0.0, noise.radius_error_std, 2)
-        self.wheel_radius = d.wheel_radius * (1.0 + err)
+            err = self.rng.uniform(-noise.radius_tolerance, noise.radius_tolerance, 2)
+        self.wheel_radius = tuple(float(r) for r in d.wheel_radius * (1.0 + err))
         self.steps_per_radian = d.steps_per_wheel_rev / (2.0 * math.pi)
         ch = dims.chassis
         half_width = max(ch.width / 2.0, (d.wheel_separation + d.wheel_width) / 2.0, dims.bumper.width / 2.0)
         self.footprint = (ch.x - ch.length / 2.0, max(ch.x + ch.length / 2.0, dims.bumper.x), -half_width, half_width)
         bw = dims.bumper.width / 2.0
         self.bumper_box = (dims.bumper.x - 0.02, dims.bumper.x + 0.003, -bw, bw)
-        self._collide = geometry.taller_than(climb_height)
-        self._bump = geometry.taller_than(dims.bumper.height_above_ground)
+        self._collide_all = geometry.taller_than(climb_height)
+        self._bump_all = geometry.taller_than(dims.bumper.height_above_ground)
+        # broad phase: only obstacles within _near_radius of _near_center are tested per step
+        self._reach = math.hypot(max(abs(self.footprint[0]), abs(self.footprint[1])), half_width)
+        self._near_radius = self._reach + 1.0
+        self._near_center = None
         self.pose = start
         self.v = 0.0
         self.omega = 0.0
-        self.commanded = np.zeros(2)
-        self.wheel_speed = np.zeros(2)
-        self.wheel_angle = np.zeros(2)
-        self.issued_steps = np.zeros(2)
-        self.lost_steps = np.zeros(2)
-        self._slip_noise = np.zeros(2)
+        self.commanded = (0.0, 0.0)
+        # per-wheel state as [left, right] floats (cheaper than numpy for two numbers); the
+        # properties below hand out arrays
+        self._wheel_speed = [0.0, 0.0]
+        self._wheel_angle = [0.0, 0.0]
+        self._issued = [0.0, 0.0]
+        self._lost = [0.0, 0.0]
+        self._slip_noise = (0.0, 0.0)
         self._turn_noise = 0.0
         self.blocked = False
         self.bumper_closed = self.bumper_touching(start)
 
+    @property
+    def wheel_speed(self) -> np.ndarray:
+        return np.array(self._wheel_speed)
+
+    @property
+    def wheel_angle(self) -> np.ndarray:
+        return np.array(self._wheel_angle)
+
+    @property
+    def issued_steps(self) -> np.ndarray:
+        return np.array(self._issued)
+
+    @property
+    def lost_steps(self) -> np.ndarray:
+        return np.array(self._lost)
+
     def set_wheel_speeds(self, left: float, right: float):
         """Command wheel angular velocities [rad/s], clipped to the steppers' max_wheel_speed."""
         m = self.dims.drive.max_wheel_speed
-        self.commanded = np.clip(np.array([left, right], dtype=float), -m, m)
+        self.commanded = (min(max(float(left), -m), m), min(max(float(right), -m), m))
+
+    def _refresh_near(self, pose: Pose2D):
+        c = self._near_center
+        if c is not None and math.hypot(pose.x - c[0], pose.y - c[1]) < self._near_radius - self._reach:
+            return
+        self._near_center = (pose.x, pose.y)
+        self._collide = self._collide_all.near(pose.x, pose.y, self._near_radius)
+        self._bump = self._bump_all.near(pose.x, pose.y, self._near_radius)
 
     def collides(self, pose: Pose2D) -> bool:
-        return box_overlaps(self._collide, pose, *self.footprint)
+        self._refresh_near(pose)
+        return not self._collide.empty and box_overlaps(self._collide, pose, *self.footprint)
 
     def bumper_touching(self, pose: Pose2D) -> bool:
-        return box_overlaps(self._bump, pose, *self.bumper_box)
+        self._refresh_near(pose)
+        return not self._bump.empty and box_overlaps(self._bump, pose, *self.bumper_box)
 
     def step(self, dt: float):
         """Advance the physics by ``dt`` seconds (keep dt <= 0.02 s so collisions are not tunnelled)."""
         n = self.noise
-        self.issued_steps += self.commanded * dt * self.steps_per_radian
+        cl, cr = self.commanded
+        wl, wr = self._wheel_speed
         max_dw = n.max_wheel_accel * dt
-        dw = np.clip(self.commanded - self.wheel_speed, -max_dw, max_dw)
-        self.wheel_speed = self.wheel_speed + dw
-        self.lost_steps += (self.commanded - self.wheel_speed) * dt * self.steps_per_radian
-        self.wheel_angle += self.wheel_speed * dt
+        wl += min(max(cl - wl, -max_dw), max_dw)
+        wr += min(max(cr - wr, -max_dw), max_dw)
+        k_steps = dt * self.steps_per_radian
+        self._issued[0] += cl * k_steps
+        self._issued[1] += cr * k_steps
+        self._lost[0] += (cl - wl) * k_steps
+        self._lost[1] += (cr - wr) * k_steps
+        self._wheel_speed = (wl, wr)
+        self._wheel_angle[0] += wl * dt
+        self._wheel_angle[1] += wr * dt
 
         if n.slip_noise > 0 or n.turn_slip_noise > 0:
             a = math.exp(-dt / n.slip_noise_tau)
             k = math.sqrt(1.0 - a * a)
             z = self.rng.standard_normal(3)
-            self._slip_noise = a * self._slip_noise + k * n.slip_noise * z[:2]
+            ks = k * n.slip_noise * (1.0 + self.wetness)
+            self._slip_noise = (a * self._slip_noise[0] + ks * z[0], a * self._slip_noise[1] + ks * z[1])
             self._turn_noise = a * self._turn_noise + k * n.turn_slip_noise * z[2]
-        slip = n.slip_dry + n.slip_wet * self.wetness + self._slip_noise
-        ground = self.wheel_speed * self.wheel_radius * (1.0 - slip)
-        v = 0.5 * (ground[0] + ground[1])
+        slip = n.slip_dry + n.slip_wet * self.wetness
+        gl = wl * self.wheel_radius[0] * (1.0 - slip - self._slip_noise[0])
+        gr = wr * self.wheel_radius[1] * (1.0 - slip - self._slip_noise[1])
+        v = 0.5 * (gl + gr)
         turn_loss = n.turn_slip_dry + n.turn_slip_wet * self.wetness + self._turn_noise
-        omega = (ground[1] - ground[0]) / self.dims.drive.wheel_separation * (1.0 - turn_loss)
+        omega = (gr - gl) / self.dims.drive.wheel_separation * (1.0 - turn_loss)
 
         new = _advance(self.pose, v, omega, dt)
         self.blocked = False

@@ -336,7 +336,7 @@ class SensorSuite:
 
     def step(self, dt: float):
         r = self.sim.robot
-        self.imu.step(dt, r.v, r.omega, bool(np.any(r.commanded != 0)))
+        self.imu.step(dt, r.v, r.omega, r.commanded != (0.0, 0.0))
         self.gnss.step(dt)
 
     def _to_map(self, bx: float, by: float):

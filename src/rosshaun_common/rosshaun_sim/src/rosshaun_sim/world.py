@@ -31,7 +31,7 @@ Errors raise :class:`WorldError` naming the file, the object and the reason.
 import math
 import os
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Tuple
+from typing import NamedTuple, Optional, Tuple
 
 import numpy as np
 import yaml
@@ -65,8 +65,8 @@ class WorldError(ValueError):
         super().__init__(f"{source}: {obj}: {reason}")
 
 
-@dataclass(frozen=True)
-class Pose2D:
+class Pose2D(NamedTuple):
+    """A pose in the plane: position [m] and heading [rad] (REP 103)."""
     x: float
     y: float
     yaw: float
@@ -182,20 +182,37 @@ class Geometry:
         self.circ_object = np.array(co, dtype=int)
         self._taller = {}
 
+    @property
+    def empty(self) -> bool:
+        return len(self.seg_a) == 0 and len(self.circ_center) == 0
+
+    def _subset(self, seg_mask, circ_mask) -> "Geometry":
+        sub = Geometry.__new__(Geometry)
+        sub.names = self.names
+        for attr in ("seg_a", "seg_b", "seg_height", "seg_surface", "seg_object"):
+            setattr(sub, attr, getattr(self, attr)[seg_mask])
+        for attr in ("circ_center", "circ_radius", "circ_height", "circ_surface", "circ_object"):
+            setattr(sub, attr, getattr(self, attr)[circ_mask])
+        sub._taller = {}
+        return sub
+
+    def near(self, x: float, y: float, radius: float) -> "Geometry":
+        """The sub-geometry of segments and circles within ``radius`` of (x, y)."""
+        p = np.array([x, y])
+        e = self.seg_b - self.seg_a
+        with np.errstate(invalid="ignore", divide="ignore"):
+            t = np.clip(np.einsum("ij,ij->i", p - self.seg_a, e) / np.einsum("ij,ij->i", e, e), 0.0, 1.0)
+        closest = self.seg_a + t[:, None] * e
+        seg_d = np.hypot(closest[:, 0] - x, closest[:, 1] - y)
+        circ_d = np.hypot(self.circ_center[:, 0] - x, self.circ_center[:, 1] - y) - self.circ_radius
+        return self._subset(seg_d <= radius, circ_d <= radius)
+
     def taller_than(self, height: float) -> "Geometry":
         """The sub-geometry of obstacles whose top is above ``height`` (cached per height)."""
         key = round(float(height), 6)
         sub = self._taller.get(key)
         if sub is None:
-            sub = Geometry.__new__(Geometry)
-            sub.names = self.names
-            s = self.seg_height > height
-            c = self.circ_height > height
-            for attr in ("seg_a", "seg_b", "seg_height", "seg_surface", "seg_object"):
-                setattr(sub, attr, getattr(self, attr)[s])
-            for attr in ("circ_center", "circ_radius", "circ_height", "circ_surface", "circ_object"):
-                setattr(sub, attr, getattr(self, attr)[c])
-            sub._taller = {}
+            sub = self._subset(self.seg_height > height, self.circ_height > height)
             self._taller[key] = sub
         return sub
 

@@ -92,7 +92,7 @@ def test_hard_acceleration_loses_steps():
 def test_wheel_radii_differ_when_drawn():
     sim = Simulation(EMPTY, DIMS, SimConfig(), seed=4)
     assert sim.robot.wheel_radius[0] != sim.robot.wheel_radius[1]
-    assert np.all(np.abs(sim.robot.wheel_radius / DIMS.drive.wheel_radius - 1) < 0.01)
+    assert np.all(np.abs(np.array(sim.robot.wheel_radius) / DIMS.drive.wheel_radius - 1) < 0.01)
 
 
 def test_the_robot_stops_at_a_wall_and_the_bumper_closes():
