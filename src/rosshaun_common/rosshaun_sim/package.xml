@@ -14,6 +14,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>rosshaun_description</depend>
   <depend>rosshaun_navigation</depend>
+  <depend>rosshaun_msgs</depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

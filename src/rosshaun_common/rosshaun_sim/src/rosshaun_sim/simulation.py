@@ -132,10 +132,13 @@ class Simulation:
         """Fraction of all lawn area (minus no-go areas) the blade has cut."""
         if not self.world.lawns:
             return 0.0
-        mask = np.zeros_like(self.grass.cut)
-        for lawn in self.world.lawns:
-            mask |= self.grass.polygon_mask(lawn.polygon)
-        for area in self.world.no_go:
-            mask &= ~self.grass.polygon_mask(area.polygon)
+        mask = getattr(self, "_lawn_mask", None)
+        if mask is None:
+            mask = np.zeros_like(self.grass.cut)
+            for lawn in self.world.lawns:
+                mask |= self.grass.polygon_mask(lawn.polygon)
+            for area in self.world.no_go:
+                mask &= ~self.grass.polygon_mask(area.polygon)
+            self._lawn_mask = mask
         total = np.count_nonzero(mask)
         return float(np.count_nonzero(self.grass.cut & mask)) / total if total else 0.0
