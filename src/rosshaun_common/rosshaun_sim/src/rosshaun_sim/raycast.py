@@ -5,6 +5,7 @@ only if its top is above that height (a 10 cm border stone is below a 38 cm scan
 rays of one call are intersected with all segments and circles at once (arrays of shape
 (rays, obstacles)), so there is no per-ray Python loop.
 """
+import os
 from typing import NamedTuple
 
 import numpy as np
@@ -34,10 +35,6 @@ class RayHits(NamedTuple):
         return self.surface != NO_HIT
 
 
-def _cross(ax, ay, bx, by):
-    return ax * by - ay * bx
-
-
 def cast_rays(geometry, origin, angles, max_range: float, sensor_height: float,
               skip_surfaces=(), circles: bool = True) -> RayHits:
     """Cast rays from ``origin`` in the directions ``angles`` (map frame, radians).
@@ -46,78 +43,166 @@ def cast_rays(geometry, origin, angles, max_range: float, sensor_height: float,
     top is at or below ``sensor_height`` [m] are not hit. Surfaces in ``skip_surfaces`` (indices)
     are transparent: rays pass through them. ``circles=False`` casts against segments only.
     Returns :class:`RayHits`.
+
+    Uses the compiled kernel when numba is available (a few calls of this per physics step are
+    the simulator's hot path; numpy's per-call overhead dominates for tens of rays), else the
+    numpy implementation; both give the same results (tested).
     """
-    angles = np.atleast_1d(np.asarray(angles, dtype=float))
+    if _kernel is None:
+        return cast_rays_numpy(geometry, origin, angles, max_range, sensor_height, skip_surfaces, circles)
+    angles = np.asarray(angles, dtype=np.float64).reshape(-1)
+    n = angles.shape[0]
+    origin = np.asarray(origin, dtype=np.float64)
+    if origin.ndim == 1:
+        origin = np.broadcast_to(origin, (n, 2))
+    g = geometry.taller_than(sensor_height)
+    if len(skip_surfaces):
+        g = g.without_surfaces(skip_surfaces)
+    best, surface, obstacle, normal = _kernel(
+        np.ascontiguousarray(origin), angles, float(max_range), g.seg_a, g.seg_e, g.seg_normal, g.seg_surface,
+        g.seg_object, g.circ_center if circles else _NO_CIRCLES, g.circ_radius if circles else _NO_RADII,
+        g.circ_surface, g.circ_object)
+    return RayHits(best, surface, obstacle, angle_to_normal(angles, normal), normal)
+
+
+_NO_CIRCLES = np.zeros((0, 2))
+_NO_RADII = np.zeros(0)
+
+
+def _cast_kernel(origin, angles, max_range, seg_a, seg_e, seg_normal, seg_surface, seg_object,
+                 circ_center, circ_radius, circ_surface, circ_object):
+    n = angles.shape[0]
+    best = np.full(n, np.inf)
+    surface = np.full(n, NO_HIT, dtype=np.int64)
+    obstacle = np.full(n, NO_HIT, dtype=np.int64)
+    normal = np.full(n, np.nan)
+    for i in range(n):
+        ox, oy = origin[i, 0], origin[i, 1]
+        dx, dy = np.cos(angles[i]), np.sin(angles[i])
+        for k in range(seg_a.shape[0]):
+            ex, ey = seg_e[k, 0], seg_e[k, 1]
+            den = dx * ey - dy * ex
+            if den == 0.0:
+                continue
+            wx, wy = seg_a[k, 0] - ox, seg_a[k, 1] - oy
+            t = (wx * ey - wy * ex) / den
+            u = (wx * dy - wy * dx) / den
+            if t >= 0.0 and 0.0 <= u <= 1.0 and t <= max_range and t < best[i]:
+                best[i] = t
+                surface[i] = seg_surface[k]
+                obstacle[i] = seg_object[k]
+                nx, ny = seg_normal[k, 0], seg_normal[k, 1]
+                if nx * dx + ny * dy > 0:
+                    nx, ny = -nx, -ny
+                normal[i] = np.arctan2(ny, nx)
+        for k in range(circ_center.shape[0]):
+            fx, fy = ox - circ_center[k, 0], oy - circ_center[k, 1]
+            b = fx * dx + fy * dy
+            c = fx * fx + fy * fy - circ_radius[k] * circ_radius[k]
+            disc = b * b - c
+            if disc < 0.0:
+                continue
+            root = np.sqrt(disc)
+            t = -b - root if c > 0 else -b + root
+            if t >= 0.0 and t <= max_range and t < best[i]:
+                best[i] = t
+                surface[i] = circ_surface[k]
+                obstacle[i] = circ_object[k]
+                hx, hy = fx + t * dx, fy + t * dy
+                if c < 0:
+                    hx, hy = -hx, -hy
+                normal[i] = np.arctan2(hy, hx)
+    return best, surface, obstacle, normal
+
+
+def _compile():
+    if os.environ.get("ROSSHAUN_SIM_NO_NUMBA"):
+        return None
+    try:
+        import numba
+    except ImportError:
+        return None
+    return numba.njit(cache=True, nogil=True)(_cast_kernel)
+
+
+_kernel = _compile()
+
+
+def cast_rays_numpy(geometry, origin, angles, max_range: float, sensor_height: float,
+                    skip_surfaces=(), circles: bool = True) -> RayHits:
+    """Cast rays from ``origin`` in the directions ``angles`` (map frame, radians).
+
+    ``origin`` is one point (2,) or one point per ray (N, 2); ``angles`` is (N,). Obstacles whose
+    top is at or below ``sensor_height`` [m] are not hit. Surfaces in ``skip_surfaces`` (indices)
+    are transparent: rays pass through them. ``circles=False`` casts against segments only.
+    Returns :class:`RayHits`.
+    """
+    angles = np.asarray(angles, dtype=float).reshape(-1)
     n = angles.shape[0]
     origin = np.asarray(origin, dtype=float)
     if origin.ndim == 1:
-        ox = np.full((n, 1), origin[0])
-        oy = np.full((n, 1), origin[1])
+        ox, oy = float(origin[0]), float(origin[1])  # broadcast as scalars
     else:
         ox, oy = origin[:, 0:1], origin[:, 1:2]
-    dx, dy = np.cos(angles)[:, None], np.sin(angles)[:, None]
+    cos_a, sin_a = np.cos(angles), np.sin(angles)
+    dx, dy = cos_a[:, None], sin_a[:, None]
     g = geometry.taller_than(sensor_height)
-
-    best = np.full(n, np.inf)
-    surface = np.full(n, NO_HIT, dtype=int)
-    obstacle = np.full(n, NO_HIT, dtype=int)
-    normal = np.full(n, np.nan)
+    if len(skip_surfaces):
+        g = g.without_surfaces(skip_surfaces)
     rows = np.arange(n)
 
-    seg_keep = ~np.isin(g.seg_surface, skip_surfaces) if len(skip_surfaces) else slice(None)
-    a, b = g.seg_a[seg_keep], g.seg_b[seg_keep]
-    if len(a):
-        ex, ey = (b[:, 0] - a[:, 0])[None, :], (b[:, 1] - a[:, 1])[None, :]
-        wx, wy = a[:, 0][None, :] - ox, a[:, 1][None, :] - oy
-        denom = _cross(dx, dy, ex, ey)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = _cross(wx, wy, ex, ey) / denom
-            u = _cross(wx, wy, dx, dy) / denom
-        ok = (np.abs(denom) > 1e-12) & (t >= 0.0) & (u >= 0.0) & (u <= 1.0) & (t <= max_range)
-        t = np.where(ok, t, np.inf)
-        j = np.argmin(t, axis=1)
-        tj = t[rows, j]
-        better = tj < best
-        best = np.where(better, tj, best)
-        surface = np.where(better, g.seg_surface[seg_keep][j], surface)
-        obstacle = np.where(better, g.seg_object[seg_keep][j], obstacle)
-        nx, ny = -ey[0, j], ex[0, j]
-        facing = nx * dx[:, 0] + ny * dy[:, 0] > 0  # flip the normal to the ray's side
-        seg_normal = np.arctan2(np.where(facing, -ny, ny), np.where(facing, -nx, nx))
-        normal = np.where(better, seg_normal, normal)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if not len(g.seg_a):
+            best = np.full(n, np.inf)
+            surface = np.full(n, NO_HIT, dtype=int)
+            obstacle = np.full(n, NO_HIT, dtype=int)
+            normal = np.full(n, np.nan)
+        else:
+            ex, ey = g.seg_e[:, 0], g.seg_e[:, 1]
+            wx, wy = g.seg_a[:, 0] - ox, g.seg_a[:, 1] - oy
+            inv = 1.0 / (dx * ey - dy * ex)            # parallel rays: inf / nan, rejected below
+            t = (wx * ey - wy * ex) * inv
+            u = (wx * dy - wy * dx) * inv
+            t[~((t >= 0.0) & (u >= 0.0) & (u <= 1.0) & (t <= max_range))] = np.inf
+            j = np.argmin(t, axis=1)
+            best = t[rows, j]
+            hit = best < np.inf
+            surface = np.where(hit, g.seg_surface[j], NO_HIT)
+            obstacle = np.where(hit, g.seg_object[j], NO_HIT)
+            # the segment's normal, flipped to the side the ray came from
+            nx, ny = g.seg_normal[j, 0], g.seg_normal[j, 1]
+            flip = nx * cos_a + ny * sin_a > 0
+            normal = np.where(hit, np.arctan2(np.where(flip, -ny, ny), np.where(flip, -nx, nx)), np.nan)
 
-    circ_keep = ~np.isin(g.circ_surface, skip_surfaces) if len(skip_surfaces) else slice(None)
-    c, r = g.circ_center[circ_keep], g.circ_radius[circ_keep]
-    if circles and len(c):
-        fx, fy = ox - c[:, 0][None, :], oy - c[:, 1][None, :]
-        bq = fx * dx + fy * dy
-        cq = fx * fx + fy * fy - (r * r)[None, :]
-        disc = bq * bq - cq
-        root = np.sqrt(np.maximum(disc, 0.0))
-        t = np.where(cq > 0, -bq - root, -bq + root)  # from inside a circle: the far wall
-        ok = (disc >= 0) & (t >= 0) & (t <= max_range)
-        t = np.where(ok, t, np.inf)
-        j = np.argmin(t, axis=1)
-        tj = t[rows, j]
-        better = tj < best
-        best = np.where(better, tj, best)
-        surface = np.where(better, g.circ_surface[circ_keep][j], surface)
-        obstacle = np.where(better, g.circ_object[circ_keep][j], obstacle)
-        with np.errstate(invalid="ignore"):
-            hx = fx[rows, j] + tj * dx[:, 0]
-            hy = fy[rows, j] + tj * dy[:, 0]
-            inside = cq[rows, j] < 0
-            circ_normal = np.arctan2(np.where(inside, -hy, hy), np.where(inside, -hx, hx))
-        normal = np.where(better, circ_normal, normal)
+        if circles and len(g.circ_center):
+            fx, fy = ox - g.circ_center[:, 0], oy - g.circ_center[:, 1]
+            bq = fx * dx + fy * dy
+            cq = fx * fx + fy * fy - g.circ_radius * g.circ_radius
+            root = np.sqrt(bq * bq - cq)               # nan: the ray's line misses the circle
+            t = np.where(cq > 0, -bq - root, -bq + root)  # from inside a circle: the far wall
+            t[~((t >= 0) & (t <= max_range))] = np.inf
+            j = np.argmin(t, axis=1)
+            tj = t[rows, j]
+            better = tj < best
+            if better.any():
+                best = np.where(better, tj, best)
+                surface = np.where(better, g.circ_surface[j], surface)
+                obstacle = np.where(better, g.circ_object[j], obstacle)
+                fxj = fx[j] if np.ndim(fx) == 1 else fx[rows, j]
+                fyj = fy[j] if np.ndim(fy) == 1 else fy[rows, j]
+                hx, hy = fxj + tj * cos_a, fyj + tj * sin_a
+                inside = cq[rows, j] < 0 if np.ndim(cq) == 2 else cq[j] < 0
+                circ_normal = np.arctan2(np.where(inside, -hy, hy), np.where(inside, -hx, hx))
+                normal = np.where(better, circ_normal, normal)
 
-    return RayHits(best, surface, obstacle, angle_to_normal(angles, normal), normal)
+        incidence = angle_to_normal(angles, normal)
+    return RayHits(best, surface, obstacle, incidence, normal)
 
 
 def angle_to_normal(headings, normal) -> np.ndarray:
     """Angle [rad, 0..pi/2] between directions ``headings`` and surface normals ``normal``
     (either orientation); ``nan`` where ``normal`` is nan. A cone's axis uses it for specular echoes."""
-    with np.errstate(invalid="ignore"):
-        return np.arccos(np.clip(np.abs(np.cos(np.asarray(normal) - np.asarray(headings))), 0.0, 1.0))
+    return np.arccos(np.minimum(np.abs(np.cos(np.asarray(normal) - np.asarray(headings))), 1.0))
 
 
 def cone_angles(axis: float, opening: float, rays: int) -> np.ndarray:

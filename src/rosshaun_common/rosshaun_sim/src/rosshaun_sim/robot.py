@@ -176,16 +176,26 @@ class Robot:
         if c is not None and math.hypot(pose.x - c[0], pose.y - c[1]) < self._near_radius - self._reach:
             return
         self._near_center = (pose.x, pose.y)
-        self._collide = self._collide_all.near(pose.x, pose.y, self._near_radius)
-        self._bump = self._bump_all.near(pose.x, pose.y, self._near_radius)
+        self._collide, self._collide_clear = self._collide_all.near(pose.x, pose.y, self._near_radius)
+        self._bump, self._bump_clear = self._bump_all.near(pose.x, pose.y, self._near_radius)
+
+    def _clear(self, pose: Pose2D, clearance: float) -> bool:
+        """True when no obstacle can touch the robot: all are farther from the broad-phase
+        centre than the robot's reach plus its distance from that centre."""
+        c = self._near_center
+        return math.hypot(pose.x - c[0], pose.y - c[1]) + self._reach < clearance
 
     def collides(self, pose: Pose2D) -> bool:
         self._refresh_near(pose)
-        return not self._collide.empty and box_overlaps(self._collide, pose, *self.footprint)
+        if self._clear(pose, self._collide_clear):
+            return False
+        return box_overlaps(self._collide, pose, *self.footprint)
 
     def bumper_touching(self, pose: Pose2D) -> bool:
         self._refresh_near(pose)
-        return not self._bump.empty and box_overlaps(self._bump, pose, *self.bumper_box)
+        if self._clear(pose, self._bump_clear):
+            return False
+        return box_overlaps(self._bump, pose, *self.bumper_box)
 
     def step(self, dt: float):
         """Advance the physics by ``dt`` seconds (keep dt <= 0.02 s so collisions are not tunnelled)."""

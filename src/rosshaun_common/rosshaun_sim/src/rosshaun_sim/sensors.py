@@ -25,12 +25,22 @@ from typing import Dict, NamedTuple, Optional, Tuple
 
 import numpy as np
 
-from .raycast import angle_to_normal, cast_rays, cone_angles
+from .raycast import RayHits, angle_to_normal, cast_rays, cone_angles
 from .world import SURFACE_INDEX
 
 GRAVITY = 9.80665
-_NO_IR = np.array([SURFACE_INDEX["glass"], SURFACE_INDEX["mirror"]])
-_DIFFUSE = np.array([SURFACE_INDEX["foliage"], SURFACE_INDEX["bark"], SURFACE_INDEX["fabric"]])
+
+
+def _surface_table(names):
+    """Boolean lookup by surface index; the extra last entry answers NO_HIT (-1)."""
+    table = np.zeros(len(SURFACE_INDEX) + 1, dtype=bool)
+    table[[SURFACE_INDEX[n] for n in names]] = True
+    return table
+
+
+_IR_SEES = ~_surface_table(["glass", "mirror"])
+_IR_SEES[-1] = False
+_DIFFUSE = _surface_table(["foliage", "bark", "fabric"])
 
 
 # ----------------------------------------------------------------------------------- Sharp IR
@@ -65,12 +75,11 @@ class SharpIR:
     def voltage(self, hits, sun: float, rng) -> np.ndarray:
         """Output voltage [V] for :class:`~rosshaun_sim.raycast.RayHits` of the IR beam."""
         c = self.config
-        true = np.where(np.isfinite(hits.ranges), hits.ranges, c.max_range * 10)
-        seen = (hits.surface >= 0) & ~np.isin(hits.surface, _NO_IR) & (true <= c.max_range)
-        seen &= np.nan_to_num(hits.incidence, nan=math.pi) <= c.max_incidence
-        v = np.where(seen, self.curve(true * (1.0 + c.range_bias)), c.no_return_voltage)
-        sigma = math.hypot(c.noise, c.sun_noise * sun)
-        return np.clip(v + rng.normal(0.0, sigma, v.shape), 0.0, c.output_max)
+        # comparisons with nan / inf (no hit) are False: no return
+        seen = _IR_SEES[hits.surface] & (hits.ranges <= c.max_range) & (hits.incidence <= c.max_incidence)
+        v = np.where(seen, self.curve(np.where(seen, hits.ranges, 1.0) * (1.0 + c.range_bias)), c.no_return_voltage)
+        v = v + rng.standard_normal(v.shape) * math.hypot(c.noise, c.sun_noise * sun)
+        return np.minimum(np.maximum(v, 0.0), c.output_max)
 
     def distance(self, voltage) -> np.ndarray:
         """The firmware's conversion: L = a / (V - b) [m]; 0 where V is above ``invalid_above``,
@@ -79,9 +88,7 @@ class SharpIR:
         v = np.asarray(voltage, dtype=float)
         v_min = c.curve_a / c.max_range + c.curve_b
         ok = (v <= c.invalid_above) & (v >= v_min)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            d = c.curve_a / (v - c.curve_b)
-        return np.where(ok, d, 0.0)
+        return np.where(ok, c.curve_a / np.maximum(v - c.curve_b, 1e-9), 0.0)
 
 
 # --------------------------------------------------------------------------------- ultrasonic
@@ -119,46 +126,57 @@ class Ultrasonic:
         return float(self.measure_many(geometry, np.asarray(origin, dtype=float)[None, :], np.array([axis]),
                                        height, humidity, outdoor, rng)[0])
 
+    def cone_rays(self, origins, axes):
+        """(ray origins (S*rays, 2), ray headings (S*rays,)) sampling the cones of S sensors."""
+        c = self.config
+        offsets = cone_angles(0.0, c.opening, c.rays)
+        angles = (np.asarray(axes, dtype=float)[:, None] + offsets[None, :]).ravel()
+        return np.repeat(origins, c.rays, axis=0), angles
+
     def measure_many(self, geometry, origins, axes, height: float, humidity: float, outdoor: bool,
                      rng) -> np.ndarray:
         """Pings of several sensors at once: ``origins`` (S, 2), ``axes`` (S,). Returns (S,) ranges, 0 = no echo."""
+        ray_origins, angles = self.cone_rays(origins, axes)
+        hits = cast_rays(geometry, ray_origins, angles, self.config.max_range, height)
+        return self.from_hits(hits, geometry, origins, axes, height, humidity, outdoor, rng)
+
+    def from_hits(self, hits, geometry, origins, axes, height: float, humidity: float, outdoor: bool,
+                  rng) -> np.ndarray:
+        """Ranges of S sensors from the ray hits of their :meth:`cone_rays` (lets a caller cast
+        these rays together with others in one call)."""
         c = self.config
+        axes = np.asarray(axes, dtype=float)
         s = len(axes)
-        offsets = cone_angles(0.0, c.opening, c.rays)
-        angles = (np.asarray(axes, dtype=float)[:, None] + offsets[None, :]).ravel()
-        ray_origins = np.repeat(origins, c.rays, axis=0)
-        # segments by rays sampled across the cone; circles (posts, trunks, table legs, too thin
-        # to be caught reliably between sampled rays) analytically below
-        hits = cast_rays(geometry, ray_origins, angles, c.max_range, height, circles=False)
-        # a specular surface answers only while its normal at the hit is within max_incidence of
-        # the cone axis (sound hitting it more obliquely is reflected away from the sensor)
-        axis_inc = np.nan_to_num(angle_to_normal(np.repeat(axes, c.rays), hits.normal), nan=math.pi)
-        axis_inc = axis_inc.reshape(s, c.rays)
-        diffuse = np.isin(hits.surface, _DIFFUSE).reshape(s, c.rays)
-        valid = hits.hit.reshape(s, c.rays) & (diffuse | (axis_inc <= c.max_incidence))
-        ranges = np.where(valid, hits.ranges.reshape(s, c.rays), np.inf).min(axis=1)
-        g = geometry.taller_than(height)
-        if len(g.circ_center):
-            # a convex round object returns its nearest point once any part of it is in the cone
-            dx = g.circ_center[None, :, 0] - origins[:, 0:1]
-            dy = g.circ_center[None, :, 1] - origins[:, 1:2]
-            dist = np.hypot(dx, dy)
-            off = np.abs(np.angle(np.exp(1j * (np.arctan2(dy, dx) - np.asarray(axes)[:, None]))))
-            half_width = np.arcsin(np.clip(g.circ_radius[None, :] / np.maximum(dist, 1e-9), 0.0, 1.0))
-            inside = (off - half_width <= 0.5 * c.opening) & (dist - g.circ_radius[None, :] <= c.max_range)
-            circle_r = np.where(inside, np.maximum(dist - g.circ_radius[None, :], 0.0), np.inf).min(axis=1)
-            ranges = np.minimum(ranges, circle_r)
-        ranges = np.where(ranges < c.min_range, c.min_range, ranges)
-        if outdoor:
-            ground = rng.random(s) < c.ground_echo_prob
-            ground_r = c.ground_echo_range + rng.exponential(0.3, s)
-            ranges = np.where(ground & (ground_r < ranges) & (ground_r <= c.max_range), ground_r, ranges)
-        false = rng.random(s) < c.false_echo_rate * humidity
-        false_r = rng.uniform(c.min_range, c.false_echo_max, s)
-        ranges = np.where(false & (false_r < ranges), false_r, ranges)
-        ranges = ranges + rng.normal(0.0, 1.0, s) * (c.noise + c.noise_relative * np.where(np.isfinite(ranges), ranges, 0))
-        ranges = np.where(rng.random(s) < c.dropout, np.inf, ranges)
-        return np.where(np.isfinite(ranges) & (ranges <= c.max_range), np.maximum(ranges, c.min_range), 0.0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            # a specular surface answers only while its normal at the hit is within max_incidence
+            # of the cone axis (sound hitting it more obliquely is reflected away from the sensor)
+            axis_inc = angle_to_normal(np.repeat(axes, c.rays), hits.normal).reshape(s, c.rays)
+            valid = hits.hit.reshape(s, c.rays) & (_DIFFUSE[hits.surface].reshape(s, c.rays) | (axis_inc <= c.max_incidence))
+            ranges = np.where(valid, hits.ranges.reshape(s, c.rays), np.inf).min(axis=1)
+            g = geometry.taller_than(height)
+            if len(g.circ_center):
+                # posts, trunks, table legs can be too thin to be caught between sampled rays: a
+                # round object returns its nearest point once any part of it is in the cone
+                dx = g.circ_center[:, 0] - origins[:, 0:1]
+                dy = g.circ_center[:, 1] - origins[:, 1:2]
+                dist = np.hypot(dx, dy)
+                off = np.abs((np.arctan2(dy, dx) - axes[:, None] + math.pi) % (2 * math.pi) - math.pi)
+                half_width = np.arcsin(np.minimum(g.circ_radius / dist, 1.0))
+                surface_r = np.maximum(dist - g.circ_radius, 0.0)
+                inside = (off - half_width <= 0.5 * c.opening) & (surface_r <= c.max_range)
+                ranges = np.minimum(ranges, np.where(inside, surface_r, np.inf).min(axis=1))
+            u = rng.random((5, s))
+            ranges = np.maximum(ranges, c.min_range)
+            if outdoor:
+                ground_r = c.ground_echo_range - 0.3 * np.log(1.0 - u[0])   # exponential tail beyond
+                ranges = np.where((u[1] < c.ground_echo_prob) & (ground_r < ranges) & (ground_r <= c.max_range),
+                                  ground_r, ranges)
+            false_r = c.min_range + u[2] * (c.false_echo_max - c.min_range)
+            ranges = np.where((u[3] < c.false_echo_rate * humidity) & (false_r < ranges), false_r, ranges)
+            finite = ranges < np.inf
+            ranges = ranges + rng.standard_normal(s) * (c.noise + c.noise_relative * np.where(finite, ranges, 0.0))
+            ok = finite & (u[4] >= c.dropout) & (ranges <= c.max_range)
+            return np.where(ok, np.maximum(ranges, c.min_range), 0.0)
 
 
 # ---------------------------------------------------------------------------------------- IMU
@@ -368,9 +386,30 @@ class SensorSuite:
 
     def turret_sample(self, turret_angle: float) -> TurretSample:
         """What the Nano measures at one turret position: IR voltage and both ultrasonic ranges."""
-        v = self.ir_voltage(turret_angle)
-        left, right = self.turret_ultrasonic_ranges(turret_angle)
-        return TurretSample(v, float(self.sharp.distance(v)), left, right)
+        v, ir, left, right = self.turret_samples([turret_angle])
+        return TurretSample(float(v[0]), float(ir[0]), float(left[0]), float(right[0]))
+
+    def turret_samples(self, turret_angles):
+        """Vectorised :meth:`turret_sample` for several turret angles at the current pose (one
+        ray cast for all IR beams, one for all ultrasonic cones). Returns four arrays:
+        (ir_voltage [V], ir_range [m], us_left [m], us_right [m]); 0 range = no return."""
+        sim, t = self.sim, self.sim.dims.turret
+        yaw = sim.robot.pose.yaw + np.asarray(turret_angles, dtype=float)
+        o = np.array(self.turret_origin())
+        env = sim.world.environment
+        n = len(yaw)
+        axes = np.concatenate([yaw + t.ultrasonic_offset, yaw - t.ultrasonic_offset])
+        us_origins, us_angles = self.turret_ultrasonic.cone_rays(np.repeat(o[None, :], 2 * n, axis=0), axes)
+        # one cast for the IR beams and all ultrasonic sub-rays; the range cut is applied per sensor
+        reach = max(self.sharp.config.max_range * 1.5, self.turret_ultrasonic.config.max_range)
+        hits = cast_rays(sim.world.geometry, np.vstack([np.repeat(o[None, :], n, axis=0), us_origins]),
+                         np.concatenate([yaw, us_angles]), reach, t.height_above_ground)
+        ir_hits = RayHits(*(f[:n] for f in hits))
+        us_hits = RayHits(*(f[n:] for f in hits))
+        v = self.sharp.voltage(ir_hits, self._sun(), sim.rng)
+        us = self.turret_ultrasonic.from_hits(us_hits, sim.world.geometry, np.repeat(o[None, :], 2 * n, axis=0), axes,
+                                              t.height_above_ground, env.humidity, env.outdoor, sim.rng)
+        return v, self.sharp.distance(v), us[:n], us[n:]
 
     def srf02_ranges(self, names=None) -> Dict[str, float]:
         """Ranges [m] of the SRF02 front sensors (all four, or ``names``), 0 = no echo."""

@@ -180,7 +180,24 @@ class Geometry:
         self.circ_height = np.array(ch, dtype=float)
         self.circ_surface = np.array(cs, dtype=int)
         self.circ_object = np.array(co, dtype=int)
+        self._derive()
+
+    def _derive(self):
+        """Per-segment direction and unit normal, computed once for the ray caster."""
+        self.seg_e = self.seg_b - self.seg_a
+        length = np.hypot(self.seg_e[:, 0], self.seg_e[:, 1])
+        self.seg_normal = np.column_stack([-self.seg_e[:, 1], self.seg_e[:, 0]]) / np.maximum(length, 1e-12)[:, None]
         self._taller = {}
+        self._without = {}
+
+    def without_surfaces(self, surfaces) -> "Geometry":
+        """The sub-geometry without the given surface indices (cached)."""
+        key = tuple(sorted(int(s) for s in surfaces))
+        sub = self._without.get(key)
+        if sub is None:
+            sub = self._subset(~np.isin(self.seg_surface, key), ~np.isin(self.circ_surface, key))
+            self._without[key] = sub
+        return sub
 
     @property
     def empty(self) -> bool:
@@ -193,11 +210,12 @@ class Geometry:
             setattr(sub, attr, getattr(self, attr)[seg_mask])
         for attr in ("circ_center", "circ_radius", "circ_height", "circ_surface", "circ_object"):
             setattr(sub, attr, getattr(self, attr)[circ_mask])
-        sub._taller = {}
+        sub._derive()
         return sub
 
-    def near(self, x: float, y: float, radius: float) -> "Geometry":
-        """The sub-geometry of segments and circles within ``radius`` of (x, y)."""
+    def near(self, x: float, y: float, radius: float):
+        """(sub-geometry of the segments and circles within ``radius`` of (x, y), distance from
+        (x, y) to the nearest of all obstacles [m], inf if there are none)."""
         p = np.array([x, y])
         e = self.seg_b - self.seg_a
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -205,7 +223,8 @@ class Geometry:
         closest = self.seg_a + t[:, None] * e
         seg_d = np.hypot(closest[:, 0] - x, closest[:, 1] - y)
         circ_d = np.hypot(self.circ_center[:, 0] - x, self.circ_center[:, 1] - y) - self.circ_radius
-        return self._subset(seg_d <= radius, circ_d <= radius)
+        nearest = float(min(seg_d.min(initial=np.inf), circ_d.min(initial=np.inf)))
+        return self._subset(seg_d <= radius, circ_d <= radius), nearest
 
     def taller_than(self, height: float) -> "Geometry":
         """The sub-geometry of obstacles whose top is above ``height`` (cached per height)."""

@@ -82,3 +82,18 @@ def test_random_rays_against_a_scalar_reference():
     assert np.array_equal(np.isinf(hits.ranges), np.isinf(ref))
     finite = np.isfinite(ref)
     assert np.allclose(hits.ranges[finite], ref[finite], atol=1e-9)
+
+
+def test_compiled_and_numpy_casts_agree():
+    from rosshaun_sim.raycast import cast_rays_numpy
+    from rosshaun_sim.world import load_world
+
+    world = load_world("garden_default")
+    rng = np.random.default_rng(11)
+    origins = rng.uniform(0, 12, (400, 2))
+    angles = rng.uniform(-math.pi, math.pi, 400)
+    for height, skip in ((0.38, ()), (0.05, ()), (0.38, (SURFACE_INDEX["glass"],))):
+        a = cast_rays(world.geometry, origins, angles, 8.0, height, skip_surfaces=skip)
+        b = cast_rays_numpy(world.geometry, origins, angles, 8.0, height, skip_surfaces=skip)
+        for x, y in zip(a, b):
+            assert np.allclose(x, y, equal_nan=True)

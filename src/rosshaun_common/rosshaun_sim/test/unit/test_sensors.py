@@ -176,3 +176,13 @@ def test_gnss_has_fixes_and_outages():
     err = np.array([math.hypot(f.x - sim.robot.pose.x, f.y - sim.robot.pose.y) for f in fixed])
     assert np.median(err) < 0.05
     assert fixed[0].latitude == pytest.approx(48.0, abs=1e-4)
+
+
+def test_turret_samples_batch_matches_single_samples_in_distribution():
+    sim = sim_in(wall_world(2.0))
+    angles = np.zeros(100)
+    v, ir, left, right = sim.sensors.turret_samples(angles)
+    assert v.shape == ir.shape == left.shape == right.shape == (100,)
+    singles = np.array([sim.sensors.turret_sample(0.0).ir_range for _ in range(100)])
+    assert np.median(ir) == pytest.approx(np.median(singles), abs=0.05)
+    assert np.median(ir) == pytest.approx(2.0, rel=0.04)
