@@ -20,6 +20,7 @@
 and places them on the robot with the dimensions of rosshaun_description.
 """
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Dict, NamedTuple, Optional, Tuple
 
@@ -147,36 +148,102 @@ class Ultrasonic:
         c = self.config
         axes = np.asarray(axes, dtype=float)
         s = len(axes)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            # a specular surface answers only while its normal at the hit is within max_incidence
-            # of the cone axis (sound hitting it more obliquely is reflected away from the sensor)
-            axis_inc = angle_to_normal(np.repeat(axes, c.rays), hits.normal).reshape(s, c.rays)
-            valid = hits.hit.reshape(s, c.rays) & (_DIFFUSE[hits.surface].reshape(s, c.rays) | (axis_inc <= c.max_incidence))
-            ranges = np.where(valid, hits.ranges.reshape(s, c.rays), np.inf).min(axis=1)
-            g = geometry.taller_than(height)
-            if len(g.circ_center):
-                # posts, trunks, table legs can be too thin to be caught between sampled rays: a
-                # round object returns its nearest point once any part of it is in the cone
-                dx = g.circ_center[:, 0] - origins[:, 0:1]
-                dy = g.circ_center[:, 1] - origins[:, 1:2]
-                dist = np.hypot(dx, dy)
-                off = np.abs((np.arctan2(dy, dx) - axes[:, None] + math.pi) % (2 * math.pi) - math.pi)
-                half_width = np.arcsin(np.minimum(g.circ_radius / dist, 1.0))
-                surface_r = np.maximum(dist - g.circ_radius, 0.0)
-                inside = (off - half_width <= 0.5 * c.opening) & (surface_r <= c.max_range)
-                ranges = np.minimum(ranges, np.where(inside, surface_r, np.inf).min(axis=1))
-            u = rng.random((5, s))
-            ranges = np.maximum(ranges, c.min_range)
-            if outdoor:
-                ground_r = c.ground_echo_range - 0.3 * np.log(1.0 - u[0])   # exponential tail beyond
-                ranges = np.where((u[1] < c.ground_echo_prob) & (ground_r < ranges) & (ground_r <= c.max_range),
-                                  ground_r, ranges)
-            false_r = c.min_range + u[2] * (c.false_echo_max - c.min_range)
-            ranges = np.where((u[3] < c.false_echo_rate * humidity) & (false_r < ranges), false_r, ranges)
-            finite = ranges < np.inf
-            ranges = ranges + rng.standard_normal(s) * (c.noise + c.noise_relative * np.where(finite, ranges, 0.0))
-            ok = finite & (u[4] >= c.dropout) & (ranges <= c.max_range)
-            return np.where(ok, np.maximum(ranges, c.min_range), 0.0)
+        g = geometry.taller_than(height)
+        u = rng.random((5, s))
+        z = rng.standard_normal(s)
+        args = (hits.ranges, hits.surface, hits.normal, np.ascontiguousarray(origins, dtype=float), axes, c.rays,
+                g.circ_center, g.circ_radius, _DIFFUSE, c.max_incidence, c.opening, c.min_range, c.max_range,
+                bool(outdoor), c.ground_echo_range, c.ground_echo_prob, c.false_echo_rate * humidity,
+                c.false_echo_max, c.noise, c.noise_relative, c.dropout, u, z)
+        return (_echo_kernel or _echo_numpy)(*args)
+
+
+def _echo_numpy(ray_r, ray_surface, ray_normal, origins, axes, rays, circ_center, circ_radius, diffuse,
+                max_incidence, opening, min_range, max_range, outdoor, ground_range, ground_prob,
+                false_prob, false_max, noise, noise_relative, dropout, u, z):
+    """Nearest valid echo per cone, then ground echoes, droplet echoes, noise and dropouts.
+    ``u`` (5, S) uniforms and ``z`` (S,) normals are drawn by the caller."""
+    s = len(axes)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        # a specular surface answers only while its normal at the hit is within max_incidence
+        # of the cone axis (sound hitting it more obliquely is reflected away from the sensor)
+        axis_inc = angle_to_normal(np.repeat(axes, rays), ray_normal).reshape(s, rays)
+        valid = (ray_surface >= 0).reshape(s, rays) & (diffuse[ray_surface].reshape(s, rays) | (axis_inc <= max_incidence))
+        ranges = np.where(valid, ray_r.reshape(s, rays), np.inf).min(axis=1)
+        if len(circ_center):
+            # posts, trunks, table legs can be too thin to be caught between sampled rays: a
+            # round object returns its nearest point once any part of it is in the cone
+            dx = circ_center[:, 0] - origins[:, 0:1]
+            dy = circ_center[:, 1] - origins[:, 1:2]
+            dist = np.hypot(dx, dy)
+            off = np.abs((np.arctan2(dy, dx) - axes[:, None] + math.pi) % (2 * math.pi) - math.pi)
+            half_width = np.arcsin(np.minimum(circ_radius / dist, 1.0))
+            surface_r = np.maximum(dist - circ_radius, 0.0)
+            inside = (off - half_width <= 0.5 * opening) & (surface_r <= max_range)
+            ranges = np.minimum(ranges, np.where(inside, surface_r, np.inf).min(axis=1))
+        ranges = np.maximum(ranges, min_range)
+        if outdoor:
+            ground_r = ground_range - 0.3 * np.log(1.0 - u[0])   # exponential tail beyond
+            ranges = np.where((u[1] < ground_prob) & (ground_r < ranges) & (ground_r <= max_range), ground_r, ranges)
+        false_r = min_range + u[2] * (false_max - min_range)
+        ranges = np.where((u[3] < false_prob) & (false_r < ranges), false_r, ranges)
+        finite = ranges < np.inf
+        ranges = ranges + z * (noise + noise_relative * np.where(finite, ranges, 0.0))
+        ok = finite & (u[4] >= dropout) & (ranges <= max_range)
+        return np.where(ok, np.maximum(ranges, min_range), 0.0)
+
+
+def _echo_loops(ray_r, ray_surface, ray_normal, origins, axes, rays, circ_center, circ_radius, diffuse,
+                max_incidence, opening, min_range, max_range, outdoor, ground_range, ground_prob,
+                false_prob, false_max, noise, noise_relative, dropout, u, z):
+    """The same as :func:`_echo_numpy` as loops, for numba."""
+    s = axes.shape[0]
+    out = np.zeros(s)
+    for i in range(s):
+        best = np.inf
+        for k in range(rays):
+            j = i * rays + k
+            surf = ray_surface[j]
+            if surf < 0:
+                continue
+            inc = math.acos(min(abs(math.cos(ray_normal[j] - axes[i])), 1.0))
+            if (diffuse[surf] or inc <= max_incidence) and ray_r[j] < best:
+                best = ray_r[j]
+        for k in range(circ_center.shape[0]):
+            dx = circ_center[k, 0] - origins[i, 0]
+            dy = circ_center[k, 1] - origins[i, 1]
+            dist = math.hypot(dx, dy)
+            off = abs((math.atan2(dy, dx) - axes[i] + math.pi) % (2 * math.pi) - math.pi)
+            half_width = math.asin(min(circ_radius[k] / dist, 1.0)) if dist > 0 else math.pi
+            surface_r = max(dist - circ_radius[k], 0.0)
+            if off - half_width <= 0.5 * opening and surface_r <= max_range and surface_r < best:
+                best = surface_r
+        best = max(best, min_range)
+        if outdoor:
+            ground_r = ground_range - 0.3 * math.log(1.0 - u[0, i])
+            if u[1, i] < ground_prob and ground_r < best and ground_r <= max_range:
+                best = ground_r
+        false_r = min_range + u[2, i] * (false_max - min_range)
+        if u[3, i] < false_prob and false_r < best:
+            best = false_r
+        if best < np.inf:
+            best = best + z[i] * (noise + noise_relative * best)
+            if u[4, i] >= dropout and best <= max_range:
+                out[i] = max(best, min_range)
+    return out
+
+
+def _compile_echo():
+    if os.environ.get("ROSSHAUN_SIM_NO_NUMBA"):
+        return None
+    try:
+        import numba
+    except ImportError:
+        return None
+    return numba.njit(cache=True, nogil=True)(_echo_loops)
+
+
+_echo_kernel = _compile_echo()
 
 
 # ---------------------------------------------------------------------------------------- IMU

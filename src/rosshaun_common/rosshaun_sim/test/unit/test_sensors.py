@@ -186,3 +186,29 @@ def test_turret_samples_batch_matches_single_samples_in_distribution():
     singles = np.array([sim.sensors.turret_sample(0.0).ir_range for _ in range(100)])
     assert np.median(ir) == pytest.approx(np.median(singles), abs=0.05)
     assert np.median(ir) == pytest.approx(2.0, rel=0.04)
+
+
+def test_compiled_and_numpy_echo_selection_agree():
+    from rosshaun_sim import sensors
+
+    world = parse_world({"name": "mix", "environment": {"outdoor": True, "humidity": 0.8}, "obstacles": [
+        {"name": "wall", "type": "wall", "points": [[3, -5], [3, 5]]},
+        {"name": "hedge", "type": "hedge", "points": [[-5, 2], [5, 2.5]]},
+        {"name": "post", "type": "furniture", "circle": {"center": [1.5, 0.2], "radius": 0.03}},
+        {"name": "trunk", "type": "tree", "circle": {"center": [-1.5, -1.0], "radius": 0.2}}]}, "mem")
+    us = Ultrasonic()
+    rng = np.random.default_rng(5)
+    origins = rng.uniform(-1, 1, (300, 2))
+    axes = rng.uniform(-math.pi, math.pi, 300)
+    ray_origins, angles = us.cone_rays(origins, axes)
+    hits = cast_rays(world.geometry, ray_origins, angles, us.config.max_range, 0.38)
+    g = world.geometry.taller_than(0.38)
+    c = us.config
+    u, z = rng.random((5, 300)), rng.standard_normal(300)
+    args = (hits.ranges, hits.surface, hits.normal, origins, axes, c.rays, g.circ_center, g.circ_radius,
+            sensors._DIFFUSE, c.max_incidence, c.opening, c.min_range, c.max_range, True, c.ground_echo_range,
+            c.ground_echo_prob, c.false_echo_rate * 0.8, c.false_echo_max, c.noise, c.noise_relative, c.dropout, u, z)
+    a = sensors._echo_numpy(*args)
+    b = sensors._echo_loops(*args)
+    assert np.allclose(a, b)
+    assert 0.3 < np.mean(a > 0) < 1.0
