@@ -21,6 +21,7 @@ turning. The bumper closes when an obstacle taller than the bumper's height abov
 touches the bar.
 """
 import math
+import os
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
@@ -63,6 +64,56 @@ class RobotNoise:
 
 def box_overlaps(geometry, pose: Pose2D, x0: float, x1: float, y0: float, y1: float) -> bool:
     """Whether the box [x0, x1] x [y0, y1] in the frame of ``pose`` overlaps any segment or circle."""
+    if _box_kernel is not None:
+        return _box_kernel(geometry.seg_a, geometry.seg_b, geometry.circ_center, geometry.circ_radius,
+                           pose.x, pose.y, pose.yaw, x0, x1, y0, y1)
+    return box_overlaps_numpy(geometry, pose, x0, x1, y0, y1)
+
+
+def _box_loops(seg_a, seg_b, circ_center, circ_radius, px0, py0, yaw, x0, x1, y0, y1):
+    """:func:`box_overlaps_numpy` as loops, for numba."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    for k in range(seg_a.shape[0]):
+        ax, ay = seg_a[k, 0] - px0, seg_a[k, 1] - py0
+        bx, by = seg_b[k, 0] - px0, seg_b[k, 1] - py0
+        p = (c * ax + s * ay, -s * ax + c * ay)
+        q = (c * bx + s * by, -s * bx + c * by)
+        tmin, tmax = 0.0, 1.0
+        inside = True
+        for axis in range(2):
+            lo, hi = (x0, x1) if axis == 0 else (y0, y1)
+            d = q[axis] - p[axis]
+            if abs(d) < 1e-12:
+                if p[axis] < lo or p[axis] > hi:
+                    inside = False
+                continue
+            t1, t2 = (lo - p[axis]) / d, (hi - p[axis]) / d
+            tmin = max(tmin, min(t1, t2))
+            tmax = min(tmax, max(t1, t2))
+        if inside and tmin <= tmax:
+            return True
+    for k in range(circ_center.shape[0]):
+        dx, dy = circ_center[k, 0] - px0, circ_center[k, 1] - py0
+        lx, ly = c * dx + s * dy, -s * dx + c * dy
+        nx = min(max(lx, x0), x1) - lx
+        ny = min(max(ly, y0), y1) - ly
+        if nx * nx + ny * ny < circ_radius[k] * circ_radius[k]:
+            return True
+    return False
+
+
+def _compile_box():
+    if os.environ.get("ROSSHAUN_SIM_NO_NUMBA"):
+        return None
+    try:
+        import numba
+    except ImportError:
+        return None
+    return numba.njit(cache=True, nogil=True)(_box_loops)
+
+
+def box_overlaps_numpy(geometry, pose: Pose2D, x0: float, x1: float, y0: float, y1: float) -> bool:
+    """Numpy version of :func:`box_overlaps` (used without numba)."""
     c, s = math.cos(pose.yaw), math.sin(pose.yaw)
     if len(geometry.seg_a):
         # segment endpoints into the box frame, then Liang-Barsky clipping against the box
@@ -95,6 +146,9 @@ def box_overlaps(geometry, pose: Pose2D, x0: float, x1: float, y0: float, y1: fl
         if np.any(nx * nx + ny * ny < geometry.circ_radius ** 2):
             return True
     return False
+
+
+_box_kernel = _compile_box()
 
 
 class Robot:
@@ -173,7 +227,7 @@ class Robot:
 
     def _refresh_near(self, pose: Pose2D):
         c = self._near_center
-        if c is not None and math.hypot(pose.x - c[0], pose.y - c[1]) < self._near_radius - self._reach:
+        if c is not None and math.hypot(pose.x - c[0], pose.y - c[1]) < 0.1:
             return
         self._near_center = (pose.x, pose.y)
         self._collide, self._collide_clear = self._collide_all.near(pose.x, pose.y, self._near_radius)

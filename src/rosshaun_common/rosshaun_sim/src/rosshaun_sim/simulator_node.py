@@ -95,7 +95,8 @@ class SimulatorNode:
                 if sim.time >= next_coverage - 1e-9:
                     self.coverage_pub.publish(Float32(data=sim.lawn_coverage()))
                     next_coverage += p.coverage_period
-            time.sleep(min(pacer.wall_until_next(time.monotonic(), sim.time), 0.05))
+            # at high factors run the due steps in small batches rather than waking per step
+            time.sleep(min(max(pacer.wall_until_next(time.monotonic(), sim.time), 0.002), 0.05))
 
     def shutdown(self):
         for device in self.devices:

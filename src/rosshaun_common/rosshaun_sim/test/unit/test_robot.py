@@ -130,3 +130,20 @@ def test_runs_are_reproducible_with_a_seed():
         sim.set_wheel_speeds(1.0, 2.5)
         sim.run_for(3.0)
     assert a.robot.pose == b.robot.pose
+
+
+def test_compiled_and_numpy_box_tests_agree():
+    from rosshaun_sim.robot import _box_loops, box_overlaps_numpy
+    from rosshaun_sim.world import load_world
+
+    g = load_world("garden_default").geometry.taller_than(0.03)
+    rng = np.random.default_rng(2)
+    hits = 0
+    for _ in range(2000):
+        pose = Pose2D(rng.uniform(-1, 16), rng.uniform(-1, 13), rng.uniform(-math.pi, math.pi))
+        a = box_overlaps_numpy(g, pose, -0.21, 0.43, -0.235, 0.235)
+        b = _box_loops(g.seg_a, g.seg_b, g.circ_center, g.circ_radius, pose.x, pose.y, pose.yaw,
+                       -0.21, 0.43, -0.235, 0.235)
+        assert a == b
+        hits += a
+    assert 50 < hits < 1950
