@@ -120,6 +120,7 @@ def srf02_config(dims) -> UltrasonicConfig:
 class Ultrasonic:
     def __init__(self, config: UltrasonicConfig = UltrasonicConfig()):
         self.config = config
+        self._offsets = cone_angles(0.0, config.opening, config.rays)[None, :]
 
     def measure(self, geometry, origin, axis: float, height: float, humidity: float, outdoor: bool,
                 rng) -> float:
@@ -129,10 +130,8 @@ class Ultrasonic:
 
     def cone_rays(self, origins, axes):
         """(ray origins (S*rays, 2), ray headings (S*rays,)) sampling the cones of S sensors."""
-        c = self.config
-        offsets = cone_angles(0.0, c.opening, c.rays)
-        angles = (np.asarray(axes, dtype=float)[:, None] + offsets[None, :]).ravel()
-        return np.repeat(origins, c.rays, axis=0), angles
+        angles = (np.asarray(axes, dtype=float)[:, None] + self._offsets).ravel()
+        return np.repeat(origins, self.config.rays, axis=0), angles
 
     def measure_many(self, geometry, origins, axes, height: float, humidity: float, outdoor: bool,
                      rng) -> np.ndarray:
