@@ -58,10 +58,12 @@ def cast_rays(geometry, origin, angles, max_range: float, sensor_height: float,
     g = geometry.taller_than(sensor_height)
     if len(skip_surfaces):
         g = g.without_surfaces(skip_surfaces)
-    best, surface, obstacle, normal = _kernel(
-        np.ascontiguousarray(origin), angles, float(max_range), g.seg_a, g.seg_e, g.seg_normal, g.seg_surface,
-        g.seg_object, g.circ_center if circles else _NO_CIRCLES, g.circ_radius if circles else _NO_RADII,
-        g.circ_surface, g.circ_object)
+    # outputs are allocated here: arrays returned from a compiled function cost a dtype unpickle each
+    best, normal = np.empty(n), np.empty(n)
+    surface, obstacle = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+    _kernel(np.ascontiguousarray(origin), angles, float(max_range), g.seg_a, g.seg_e, g.seg_normal, g.seg_surface,
+            g.seg_object, g.circ_center if circles else _NO_CIRCLES, g.circ_radius if circles else _NO_RADII,
+            g.circ_surface, g.circ_object, best, surface, obstacle, normal)
     return RayHits(best, surface, obstacle, angle_to_normal(angles, normal), normal)
 
 
@@ -70,13 +72,14 @@ _NO_RADII = np.zeros(0)
 
 
 def _cast_kernel(origin, angles, max_range, seg_a, seg_e, seg_normal, seg_surface, seg_object,
-                 circ_center, circ_radius, circ_surface, circ_object):
+                 circ_center, circ_radius, circ_surface, circ_object, best, surface, obstacle, normal):
+    """Fills best, surface, obstacle, normal (length N) in place."""
     n = angles.shape[0]
-    best = np.full(n, np.inf)
-    surface = np.full(n, NO_HIT, dtype=np.int64)
-    obstacle = np.full(n, NO_HIT, dtype=np.int64)
-    normal = np.full(n, np.nan)
     for i in range(n):
+        best[i] = np.inf
+        surface[i] = NO_HIT
+        obstacle[i] = NO_HIT
+        normal[i] = np.nan
         ox, oy = origin[i, 0], origin[i, 1]
         dx, dy = np.cos(angles[i]), np.sin(angles[i])
         for k in range(seg_a.shape[0]):
@@ -112,7 +115,6 @@ def _cast_kernel(origin, angles, max_range, seg_a, seg_e, seg_normal, seg_surfac
                 if c < 0:
                     hx, hy = -hx, -hy
                 normal[i] = np.arctan2(hy, hx)
-    return best, surface, obstacle, normal
 
 
 def _compile():

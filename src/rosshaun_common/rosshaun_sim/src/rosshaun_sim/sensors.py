@@ -154,7 +154,11 @@ class Ultrasonic:
                 g.circ_center, g.circ_radius, _DIFFUSE, c.max_incidence, c.opening, c.min_range, c.max_range,
                 bool(outdoor), c.ground_echo_range, c.ground_echo_prob, c.false_echo_rate * humidity,
                 c.false_echo_max, c.noise, c.noise_relative, c.dropout, u, z)
-        return (_echo_kernel or _echo_numpy)(*args)
+        if _echo_kernel is None:
+            return _echo_numpy(*args)
+        out = np.empty(s)  # allocated here: compiled functions returning arrays cost a dtype unpickle each
+        _echo_kernel(*args, out)
+        return out
 
 
 def _echo_numpy(ray_r, ray_surface, ray_normal, origins, axes, rays, circ_center, circ_radius, diffuse,
@@ -194,11 +198,11 @@ def _echo_numpy(ray_r, ray_surface, ray_normal, origins, axes, rays, circ_center
 
 def _echo_loops(ray_r, ray_surface, ray_normal, origins, axes, rays, circ_center, circ_radius, diffuse,
                 max_incidence, opening, min_range, max_range, outdoor, ground_range, ground_prob,
-                false_prob, false_max, noise, noise_relative, dropout, u, z):
-    """The same as :func:`_echo_numpy` as loops, for numba."""
+                false_prob, false_max, noise, noise_relative, dropout, u, z, out):
+    """The same as :func:`_echo_numpy` as loops, for numba; fills ``out`` in place."""
     s = axes.shape[0]
-    out = np.zeros(s)
     for i in range(s):
+        out[i] = 0.0
         best = np.inf
         for k in range(rays):
             j = i * rays + k
@@ -229,7 +233,6 @@ def _echo_loops(ray_r, ray_surface, ray_normal, origins, axes, rays, circ_center
             best = best + z[i] * (noise + noise_relative * best)
             if u[4, i] >= dropout and best <= max_range:
                 out[i] = max(best, min_range)
-    return out
 
 
 def _compile_echo():

@@ -209,6 +209,7 @@ def test_compiled_and_numpy_echo_selection_agree():
             sensors._DIFFUSE, c.max_incidence, c.opening, c.min_range, c.max_range, True, c.ground_echo_range,
             c.ground_echo_prob, c.false_echo_rate * 0.8, c.false_echo_max, c.noise, c.noise_relative, c.dropout, u, z)
     a = sensors._echo_numpy(*args)
-    b = sensors._echo_loops(*args)
+    b = np.empty(300)
+    sensors._echo_loops(*args, b)
     assert np.allclose(a, b)
     assert 0.3 < np.mean(a > 0) < 1.0
