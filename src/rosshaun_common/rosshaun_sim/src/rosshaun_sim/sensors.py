@@ -75,12 +75,29 @@ class SharpIR:
 
     def voltage(self, hits, sun: float, rng) -> np.ndarray:
         """Output voltage [V] for :class:`~rosshaun_sim.raycast.RayHits` of the IR beam."""
+        return self._voltage(hits.ranges, hits.surface, hits.incidence, sun, rng.standard_normal(len(hits.ranges)))
+
+    def _voltage(self, ranges, surface, incidence, sun, z):
         c = self.config
         # comparisons with nan / inf (no hit) are False: no return
-        seen = _IR_SEES[hits.surface] & (hits.ranges <= c.max_range) & (hits.incidence <= c.max_incidence)
-        v = np.where(seen, self.curve(np.where(seen, hits.ranges, 1.0) * (1.0 + c.range_bias)), c.no_return_voltage)
-        v = v + rng.standard_normal(v.shape) * math.hypot(c.noise, c.sun_noise * sun)
+        seen = _IR_SEES[surface] & (ranges <= c.max_range) & (incidence <= c.max_incidence)
+        v = np.where(seen, self.curve(np.where(seen, ranges, 1.0) * (1.0 + c.range_bias)), c.no_return_voltage)
+        v = v + z * math.hypot(c.noise, c.sun_noise * sun)
         return np.minimum(np.maximum(v, 0.0), c.output_max)
+
+    def measure(self, ranges, surface, incidence, sun: float, rng):
+        """(voltage [V], the firmware's distance [m], 0 = none) for true ray hits, in one pass
+        (compiled when numba is available; same results as :meth:`voltage` + :meth:`distance`)."""
+        z = rng.standard_normal(len(ranges))
+        if _sharp_kernel is None:
+            v = self._voltage(ranges, surface, incidence, sun, z)
+            return v, self.distance(v)
+        c = self.config
+        v, d = np.empty(len(ranges)), np.empty(len(ranges))
+        _sharp_kernel(ranges, surface, incidence, z, _IR_SEES, c.curve_a, c.curve_b, c.fold_range, c.max_range,
+                      c.output_max, c.no_return_voltage, c.range_bias, math.hypot(c.noise, c.sun_noise * sun),
+                      c.max_incidence, c.invalid_above, v, d)
+        return v, d
 
     def distance(self, voltage) -> np.ndarray:
         """The firmware's conversion: L = a / (V - b) [m]; 0 where V is above ``invalid_above``,
@@ -90,6 +107,24 @@ class SharpIR:
         v_min = c.curve_a / c.max_range + c.curve_b
         ok = (v <= c.invalid_above) & (v >= v_min)
         return np.where(ok, c.curve_a / np.maximum(v - c.curve_b, 1e-9), 0.0)
+
+
+def _sharp_loops(ranges, surface, incidence, z, ir_sees, a, b, fold, max_range, output_max, no_return,
+                 bias, sigma, max_incidence, invalid_above, v_out, d_out):
+    """SharpIR._voltage followed by SharpIR.distance as loops, for numba; fills v_out, d_out."""
+    v_fold = a / fold + b
+    v_min = a / max_range + b
+    for i in range(ranges.shape[0]):
+        r = ranges[i]
+        if ir_sees[surface[i]] and r <= max_range and incidence[i] <= max_incidence:
+            rb = max(r * (1.0 + bias), 1e-6)
+            v = a / rb + b if rb >= fold else v_fold * rb / fold
+            v = min(v, output_max)
+        else:
+            v = no_return
+        v = min(max(v + z[i] * sigma, 0.0), output_max)
+        v_out[i] = v
+        d_out[i] = a / max(v - b, 1e-9) if (v <= invalid_above and v >= v_min) else 0.0
 
 
 # --------------------------------------------------------------------------------- ultrasonic
@@ -235,17 +270,19 @@ def _echo_loops(ray_r, ray_surface, ray_normal, origins, axes, rays, circ_center
                 out[i] = max(best, min_range)
 
 
-def _compile_echo():
+def _jit(function):
+    """``function`` compiled with numba, or None without numba (or with ROSSHAUN_SIM_NO_NUMBA set)."""
     if os.environ.get("ROSSHAUN_SIM_NO_NUMBA"):
         return None
     try:
         import numba
     except ImportError:
         return None
-    return numba.njit(cache=True, nogil=True)(_echo_loops)
+    return numba.njit(cache=True, nogil=True)(function)
 
 
-_echo_kernel = _compile_echo()
+_echo_kernel = _jit(_echo_loops)
+_sharp_kernel = _jit(_sharp_loops)
 
 
 # ---------------------------------------------------------------------------------------- IMU
@@ -468,17 +505,16 @@ class SensorSuite:
         env = sim.world.environment
         n = len(yaw)
         axes = np.concatenate([yaw + t.ultrasonic_offset, yaw - t.ultrasonic_offset])
-        us_origins, us_angles = self.turret_ultrasonic.cone_rays(np.repeat(o[None, :], 2 * n, axis=0), axes)
-        # one cast for the IR beams and all ultrasonic sub-rays; the range cut is applied per sensor
+        us_angles = (axes[:, None] + self.turret_ultrasonic._offsets).ravel()
+        # one cast from the turret for the IR beams and all ultrasonic sub-rays; each sensor
+        # applies its own range limit
         reach = max(self.sharp.config.max_range * 1.5, self.turret_ultrasonic.config.max_range)
-        hits = cast_rays(sim.world.geometry, np.vstack([np.repeat(o[None, :], n, axis=0), us_origins]),
-                         np.concatenate([yaw, us_angles]), reach, t.height_above_ground)
-        ir_hits = RayHits(*(f[:n] for f in hits))
+        hits = cast_rays(sim.world.geometry, o, np.concatenate([yaw, us_angles]), reach, t.height_above_ground)
+        v, d = self.sharp.measure(hits.ranges[:n], hits.surface[:n], hits.incidence[:n], self._sun(), sim.rng)
         us_hits = RayHits(*(f[n:] for f in hits))
-        v = self.sharp.voltage(ir_hits, self._sun(), sim.rng)
-        us = self.turret_ultrasonic.from_hits(us_hits, sim.world.geometry, np.repeat(o[None, :], 2 * n, axis=0), axes,
+        us = self.turret_ultrasonic.from_hits(us_hits, sim.world.geometry, np.broadcast_to(o, (2 * n, 2)), axes,
                                               t.height_above_ground, env.humidity, env.outdoor, sim.rng)
-        return v, self.sharp.distance(v), us[:n], us[n:]
+        return v, d, us[:n], us[n:]
 
     def srf02_ranges(self, names=None) -> Dict[str, float]:
         """Ranges [m] of the SRF02 front sensors (all four, or ``names``), 0 = no echo."""

@@ -213,3 +213,23 @@ def test_compiled_and_numpy_echo_selection_agree():
     sensors._echo_loops(*args, b)
     assert np.allclose(a, b)
     assert 0.3 < np.mean(a > 0) < 1.0
+
+
+def test_compiled_and_numpy_sharp_conversion_agree():
+    from rosshaun_sim import sensors
+
+    sharp = SharpIR()
+    rng = np.random.default_rng(8)
+    ranges = np.concatenate([rng.uniform(0.05, 7.0, 500), [np.inf]])
+    surface = rng.integers(-1, 9, 501)
+    incidence = rng.uniform(0, 1.5, 501)
+    z = rng.standard_normal(501)
+    v = sharp._voltage(ranges, surface, incidence, 0.7, z)
+    d = sharp.distance(v)
+    c = sharp.config
+    v2, d2 = np.empty(501), np.empty(501)
+    sensors._sharp_loops(ranges, surface, incidence, z, sensors._IR_SEES, c.curve_a, c.curve_b, c.fold_range,
+                         c.max_range, c.output_max, c.no_return_voltage, c.range_bias,
+                         math.hypot(c.noise, c.sun_noise * 0.7), c.max_incidence, c.invalid_above, v2, d2)
+    assert np.allclose(v, v2) and np.allclose(d, d2)
+    assert 0.2 < np.mean(d > 0) < 0.9
