@@ -4,3 +4,6 @@ project(three_sd_lidar)
 find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
+
+catkin_install_python(PROGRAMS scripts/calibrate_sharp
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
