@@ -17,4 +17,5 @@
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <exec_depend>three_sd_lidar</exec_depend>
 </package>

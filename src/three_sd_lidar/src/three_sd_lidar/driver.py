@@ -297,9 +297,18 @@ class Driver:
             self._next_sector = hi
         return outputs
 
-    def latest_ultrasonic(self, frame: Frame) -> Optional[Tuple[float, float, float]]:
-        """(turret angle [rad], left range, right range) of the frame's newest entry."""
-        if not frame.entries:
-            return None
-        e = frame.entries[-1]
-        return self.config.sweep_min + frame.position * self.config.step_angle, e.us_left, e.us_right
+    def ultrasonic_readings(self, frame: Frame) -> List[Tuple[str, float, float, float]]:
+        """(side, bearing [rad] in laser_link, range [m], age [s]) of the newest left and right
+        pings in a frame. The firmware pings left on even steps and right on odd ones."""
+        c = self.config
+        readings = []
+        for k in range(max(0, len(frame.entries) - 2), len(frame.entries)):
+            step = frame.first_position + k
+            entry = frame.entries[k]
+            turret = c.sweep_min + step * c.step_angle
+            age = frame.age_ms * 1e-3 + (frame.position - step) * frame.step_us * 1e-6
+            if step % 2 == 0:
+                readings.append(("left", turret + c.ultrasonic_offset, entry.us_left, age))
+            else:
+                readings.append(("right", turret - c.ultrasonic_offset, entry.us_right, age))
+        return readings

@@ -169,3 +169,14 @@ def test_partial_sectors_arrive_during_the_sweep_and_match_the_full_scan():
     # The first sector came long before the sweep ended.
     first_time = next(t for t, o in timeline if o.topic == "scan_sector")
     assert first_time < 0.5 * timeline[-1][0]
+
+
+def test_ultrasonic_readings_take_the_side_from_the_step_parity():
+    config = DriverConfig.defaults()
+    driver = Driver(config)
+    frame = Frame(1, 101, 469, STEP_US, 4, (Entry(2.0, 0.0, 0.0), Entry(2.0, 0.5, 0.0), Entry(2.0, 0.0, 0.7)))
+    left, right = driver.ultrasonic_readings(frame)
+    assert left[0] == "left" and left[2] == 0.5
+    assert left[1] == pytest.approx(config.sweep_min + 100 * config.step_angle + config.ultrasonic_offset)
+    assert left[3] == pytest.approx(0.004 + STEP_US * 1e-6)
+    assert right[0] == "right" and right[2] == 0.7 and right[3] == pytest.approx(0.004)
