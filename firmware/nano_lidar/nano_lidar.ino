@@ -7,7 +7,7 @@
 // src/three_sd_lidar/src/three_sd_lidar/protocol.py and the package README, and must stay
 // identical to it. When the host stops asking the turret stops and the Nano sleeps.
 //
-// Ultrasonic timing: an echo from 1 m takes 5.8 ms, longer than one step (~4.3 ms). So the left
+// Ultrasonic timing: an echo from 1 m takes 5.8 ms, longer than one step (3.4 ms). So the left
 // sensor pings on even steps and the right one on odd steps, each echo is timed by pin-change
 // interrupts over two steps, and an entry enters the buffer two steps after it was taken.
 
@@ -29,11 +29,13 @@ const uint8_t IR_PIN = A0;
 // --- turret -----------------------------------------------------------------------------------
 const long MOTOR_STEPS = 48;         // 7.5 deg full steps
 const long MICROSTEPS = 16;          // fixed on the driver: 0.46875 deg per step
-const float RUN_RPM = 18.4;          // ~4.25 ms per step: a 220 deg sweep in about 2 s
+const float RUN_RPM = 23.0;          // 3.4 ms per step: 1.6 s sweep + 0.4 s homing = one scan in 2 s
+const long HOMING_SPEEDUP = 4;       // homing runs back this much faster (nothing is measured)
 const uint16_t MAX_POSITION = 469;   // rays 0..469 cover -110 .. +109.84 deg
 const uint16_t HOMING_STEP_LIMIT = 2 * MOTOR_STEPS * MICROSTEPS;  // two turns without the barrier
 const uint8_t DIR_TOWARDS_HOME = LOW;  // homing turns right, sweeps turn left (positive angles)
 const unsigned long STEP_PULSE_US = 60UL * 1000000UL / MOTOR_STEPS / MICROSTEPS / RUN_RPM;
+const unsigned long HOMING_PULSE_US = STEP_PULSE_US / HOMING_SPEEDUP;
 
 // --- sensors ----------------------------------------------------------------------------------
 // Sharp equation (thesis eq. 4.2); refit with `rosrun three_sd_lidar calibrate_sharp`.
@@ -174,10 +176,10 @@ void stepOnce(uint8_t direction) {
   digitalWrite(STEP_PIN, LOW);
 }
 
-bool waitForStepTime() {
+bool waitForStepTime(unsigned long period_us = STEP_PULSE_US) {
   // True when the next step is due; the loop keeps serving requests meanwhile.
   const unsigned long now = micros();
-  if (now - last_step_us < STEP_PULSE_US) return false;
+  if (now - last_step_us < period_us) return false;
   last_step_us = now;
   return true;
 }
@@ -328,7 +330,7 @@ void loop() {
         state = SWEEPING;
         last_step_us = micros();
         measureStep();
-      } else if (waitForStepTime()) {
+      } else if (waitForStepTime(HOMING_PULSE_US)) {
         stepOnce(DIR_TOWARDS_HOME);
         if (++position > HOMING_STEP_LIMIT) goToSleep();  // barrier broken: stop, not spin
       }
