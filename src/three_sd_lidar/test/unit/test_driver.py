@@ -180,3 +180,11 @@ def test_ultrasonic_readings_take_the_side_from_the_step_parity():
     assert left[1] == pytest.approx(config.sweep_min + 100 * config.step_angle + config.ultrasonic_offset)
     assert left[3] == pytest.approx(0.004 + STEP_US * 1e-6)
     assert right[0] == "right" and right[2] == 0.7 and right[3] == pytest.approx(0.004)
+
+
+def test_distance_to_geometry():
+    from three_sd_lidar.evaluation import distance_to_geometry
+    points = np.array([[0.5, 0.2], [2.0, 0.0], [5.0, 5.5]])
+    seg_a, seg_b = np.array([[0.0, 0.0]]), np.array([[1.0, 0.0]])
+    d = distance_to_geometry(points, seg_a, seg_b, np.array([[5.0, 5.0]]), np.array([0.25]))
+    assert d == pytest.approx([0.2, 1.0, 0.25])

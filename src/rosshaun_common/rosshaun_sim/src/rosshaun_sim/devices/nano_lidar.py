@@ -14,9 +14,12 @@ import math
 from dataclasses import dataclass
 from typing import Deque, Protocol
 
-from three_sd_lidar.protocol import MAX_ENTRIES, REQUEST, Entry, Frame, encode_frame
+from three_sd_lidar.protocol import MAX_ENTRIES, REQUEST, Entry, Frame, FrameDecoder, encode_frame
+from three_sd_lidar.sharp import SharpEquation
 
 from rosshaun_description.dimensions import load_dimensions
+
+from ..raycast import cast_rays
 
 
 class TurretPhysics(Protocol):
@@ -27,6 +30,50 @@ class TurretPhysics(Protocol):
 
     def us_range(self, time: float, bearing: float) -> float:
         """An ultrasonic sensor's range [m] (0 = no echo) at sim ``time``."""
+
+
+class SimTurretPhysics:
+    """:class:`TurretPhysics` on a :class:`~rosshaun_sim.simulation.Simulation`: the turret's
+    pose at any instant between two physics steps is interpolated, so every reading is taken
+    from where the robot was at that instant. The IR voltage goes through the firmware's Sharp
+    equation (``equation``), as on the Nano."""
+
+    def __init__(self, sim, equation: SharpEquation = SharpEquation()):
+        self.sim = sim
+        self.equation = equation
+        self._previous = self._current = (sim.time, sim.robot.pose)
+        sim.add_step_hook(self._record)
+
+    def _record(self, sim):
+        self._previous, self._current = self._current, (sim.time, sim.robot.pose)
+
+    def turret_pose(self, time: float):
+        """(x, y, yaw) of the turret axis in the map frame at ``time`` (within the last step)."""
+        (t0, p0), (t1, p1) = self._previous, self._current
+        f = 0.0 if t1 <= t0 else min(1.0, max(0.0, (time - t0) / (t1 - t0)))
+        yaw = p0.yaw + f * math.remainder(p1.yaw - p0.yaw, 2.0 * math.pi)
+        x, y = p0.x + f * (p1.x - p0.x), p0.y + f * (p1.y - p0.y)
+        t = self.sim.dims.turret
+        c, s = math.cos(yaw), math.sin(yaw)
+        return x + c * t.x - s * t.y, y + s * t.x + c * t.y, yaw
+
+    def ir_range(self, time: float, bearing: float) -> float:
+        sim = self.sim
+        x, y, yaw = self.turret_pose(time)
+        sharp = sim.sensors.sharp
+        hits = cast_rays(sim.world.geometry, (x, y), [yaw + bearing], sharp.config.max_range * 1.5,
+                         sim.dims.turret.height_above_ground)
+        env = sim.world.environment
+        voltage = float(sharp.voltage(hits, env.sun if env.outdoor else 0.0, sim.rng)[0])
+        return self.equation.distance_cm(voltage) / 100.0
+
+    def us_range(self, time: float, bearing: float) -> float:
+        sim = self.sim
+        x, y, yaw = self.turret_pose(time)
+        env = sim.world.environment
+        return sim.sensors.turret_ultrasonic.measure(sim.world.geometry, (x, y), yaw + bearing,
+                                                     sim.dims.turret.height_above_ground,
+                                                     env.humidity, env.outdoor, sim.rng)
 
 
 @dataclass(frozen=True)
@@ -141,6 +188,10 @@ class NanoLidar:
             self._last_position = item.position
         self._time = t
 
+    def step(self, time: float):
+        """The simulation's device hook (``sim.add_device``): run the turret to ``time``."""
+        self.advance(time)
+
     def _fall_asleep(self, at: float):
         self._sleeping = True
         self._pending.clear()
@@ -193,3 +244,28 @@ def _clamp(metres: float) -> float:
         return 0.0
     return min(round(metres * 1000.0), 0xFFFF) / 1000.0
 
+
+class InProcessHost:
+    """The driver's request loop without a serial line or ROS, for tests and benchmarks: every
+    ``poll_period`` of sim time it asks the emulated Nano (draining it while frames come back
+    non-empty, as the driver node does) and hands each decoded frame to ``on_frame(frame, t)``."""
+
+    def __init__(self, sim, nano: NanoLidar, on_frame, poll_period: float = 0.02):
+        self.nano = nano
+        self.on_frame = on_frame
+        self.poll_period = poll_period
+        self.decoder = FrameDecoder()
+        self._next_poll = sim.time
+        sim.add_step_hook(self._hook)
+
+    def _hook(self, sim):
+        t = sim.time
+        if t + 1e-9 < self._next_poll:
+            return
+        self._next_poll += self.poll_period
+        while True:
+            frames = self.decoder.feed(self.nano.receive(REQUEST, t))
+            for frame in frames:
+                self.on_frame(frame, t)
+            if not any(frame.entries for frame in frames):
+                break
