@@ -118,71 +118,19 @@ def test_bad_config_is_rejected():
 
 # --- on the simulator ----------------------------------------------------------------------
 
-from rosshaun_sim.devices.nano_lidar import InProcessHost, SimTurretPhysics  # noqa: E402
+from rosshaun_sim.devices.nano_lidar import scan_world, tall_geometry  # noqa: E402
 from rosshaun_sim.raycast import cast_rays  # noqa: E402
-from rosshaun_sim.simulation import Simulation  # noqa: E402
-from rosshaun_sim.world import load_world  # noqa: E402
-from rosshaun_sim.robot import integrate_steps  # noqa: E402
-from three_sd_lidar.evaluation import distance_to_geometry, laser_pose_in, scan_points  # noqa: E402
-
-
-def scans_on_sim(world_name, duration, wheel_speeds=(0.0, 0.0), configs=None, seed=3):
-    """Run the emulated Nano in a simulated world; feed the same frames to one driver per
-    config. Returns (sim, {name: [scans]}, true_laser_pose(t), odom_laser_pose(times))."""
-    sim = Simulation(load_world(world_name), seed=seed)
-    nano = NanoLidar(SimTurretPhysics(sim), NanoLidarConfig(), start_time=sim.time)
-    sim.add_device(nano)
-    turret = sim.dims.turret
-    truth, odom = [], []
-    state = {"pose": sim.robot.pose, "steps": np.array(sim.robot.issued_steps, dtype=float)}
-
-    def record(s):
-        steps = np.array(s.robot.issued_steps, dtype=float)
-        d = steps - state["steps"]
-        state["steps"] = steps
-        state["pose"] = integrate_steps(state["pose"], d[0], d[1], s.dims)
-        p, q = s.robot.pose, state["pose"]
-        truth.append((s.time, *laser_pose_in((p.x, p.y, p.yaw), turret.x, turret.y)))
-        odom.append((s.time, *laser_pose_in((q.x, q.y, q.yaw), turret.x, turret.y)))
-
-    sim.add_step_hook(record)
-    record(sim)
-
-    def interpolate(table, times):
-        a = np.array(table)
-        return (np.interp(times, a[:, 0], a[:, 1]), np.interp(times, a[:, 0], a[:, 2]),
-                np.interp(times, a[:, 0], np.unwrap(a[:, 3])))
-
-    drivers = {name: Driver(config) for name, config in (configs or {"default": DriverConfig.defaults()}).items()}
-    scans = {name: [] for name in drivers}
-
-    def on_frame(frame, t):
-        for name, driver in drivers.items():
-            scans[name] += [o.scan for o in driver.add_frame(frame, t, lambda ts: interpolate(odom, ts))
-                            if o.topic == "scan"]
-
-    InProcessHost(sim, nano, on_frame)
-    sim.set_wheel_speeds(*wheel_speeds)
-    sim.run_for(duration)
-    true_pose = lambda t: tuple(float(v[0]) for v in interpolate(truth, np.array([t])))  # noqa: E731
-    return sim, scans, true_pose
-
-
-def tall_geometry(sim):
-    g = sim.world.geometry
-    h = sim.dims.turret.height_above_ground
-    seg = g.seg_height > h
-    circ = g.circ_height > h
-    return g.seg_a[seg], g.seg_b[seg], g.circ_center[circ], g.circ_radius[circ]
+from three_sd_lidar.evaluation import distance_to_geometry, scan_points  # noqa: E402
 
 
 def test_scans_in_the_house_match_the_true_ranges_within_3_percent():
-    sim, scans, true_pose = scans_on_sim("house_ground_floor", 6.5)
-    assert len(scans["default"]) >= 2
-    stamps = [s.stamp for s in scans["default"]]
+    run = scan_world("house_ground_floor", 6.5)
+    sim, true_pose = run.sim, run.true_pose
+    assert len(run.scans["default"]) >= 2
+    stamps = [s.stamp for s in run.scans["default"]]
     assert np.diff(stamps) == pytest.approx(2.0, abs=0.05)
     errors = []
-    for scan in scans["default"]:
+    for scan in run.scans["default"]:
         x, y, yaw = true_pose(scan.stamp)
         truth = cast_rays(sim.world.geometry, (x, y), yaw + scan.angles, 10.0,
                           sim.dims.turret.height_above_ground).ranges
@@ -199,11 +147,11 @@ def test_motion_compensation_cuts_the_smear_of_a_turn_in_place_threefold():
     wheel = omega * dims.drive.wheel_separation / 2.0 / dims.drive.wheel_radius
     configs = {on: DriverConfig.from_params(lambda n, d: on if n == "motion_compensation" else d)
                for on in (False, True)}
-    sim, scans, true_pose = scans_on_sim("house_ground_floor", 6.5, (-wheel, wheel), configs)
-    geometry = tall_geometry(sim)
+    run = scan_world("house_ground_floor", 6.5, (-wheel, wheel), configs)
+    geometry = tall_geometry(run.sim)
     deviation = {}
     for on in configs:
-        per_scan = [np.median(distance_to_geometry(scan_points(s, true_pose(s.stamp)), *geometry))
-                    for s in scans[on][1:]]  # the first scan starts while the robot speeds up
+        per_scan = [np.median(distance_to_geometry(scan_points(s, run.true_pose(s.stamp)), *geometry))
+                    for s in run.scans[on][1:]]  # the first scan starts while the robot speeds up
         deviation[on] = float(np.mean(per_scan))
     assert deviation[False] > 3.0 * deviation[True], deviation

@@ -12,7 +12,9 @@ robot's pose at that instant, so a scan smears while the robot turns, as on the 
 import collections
 import math
 from dataclasses import dataclass
-from typing import Deque, Protocol
+from typing import Deque, Dict, List, Protocol
+
+import numpy as np
 
 from three_sd_lidar.protocol import MAX_ENTRIES, REQUEST, Entry, Frame, FrameDecoder, encode_frame
 from three_sd_lidar.sharp import SharpEquation
@@ -269,3 +271,90 @@ class InProcessHost:
                 self.on_frame(frame, t)
             if not any(frame.entries for frame in frames):
                 break
+
+
+@dataclass
+class ScanRun:
+    """What :func:`scan_world` returns: scans per driver config and the poses behind them."""
+    sim: object
+    scans: Dict[object, List]                 # config name -> final `scan` outputs in order
+    truth: np.ndarray                         # (t, x, y, yaw) of laser_link in map, per physics step
+    odom: np.ndarray                          # (t, x, y, yaw) of laser_link from dead reckoning
+    frames: List                              # (frame, receive time) as the host got them
+
+    @staticmethod
+    def _interpolate(table, times):
+        times = np.asarray(times, dtype=float)
+        return (np.interp(times, table[:, 0], table[:, 1]), np.interp(times, table[:, 0], table[:, 2]),
+                np.interp(times, table[:, 0], np.unwrap(table[:, 3])))
+
+    def true_pose(self, t: float):
+        """laser_link (x, y, yaw) in the map frame at sim time ``t``."""
+        return tuple(float(v[0]) for v in self._interpolate(self.truth, [t]))
+
+    def odom_poses(self, times):
+        """laser_link (x, y, yaw) arrays in the odom frame (dead reckoning from the issued steps,
+        as the interface node's odometry) - the driver's ``pose_at``."""
+        return self._interpolate(self.odom, times)
+
+
+def scan_world(world, duration: float, wheel_speeds=(0.0, 0.0), configs=None, seed: int = 3,
+               nano_config: NanoLidarConfig = NanoLidarConfig(), poll_period: float = 0.02) -> ScanRun:
+    """Drive the emulated Nano and the driver core in a simulated world, without ROS.
+
+    ``world``: a built-in name or World; ``wheel_speeds`` (left, right) [rad/s] held for
+    ``duration`` s of sim time; ``configs``: {name: DriverConfig} - every driver gets the same
+    frames, so their scans differ only by configuration. Motion compensation uses the odometry.
+    """
+    from three_sd_lidar.config import DriverConfig
+    from three_sd_lidar.driver import Driver
+    from three_sd_lidar.evaluation import laser_pose_in
+
+    from ..robot import integrate_steps
+    from ..simulation import Simulation
+    from ..world import load_world
+
+    sim = Simulation(load_world(world) if isinstance(world, str) else world, seed=seed)
+    nano = NanoLidar(SimTurretPhysics(sim), nano_config, start_time=sim.time)
+    sim.add_device(nano)
+    turret = sim.dims.turret
+    truth, odom = [], []
+    state = {"pose": sim.robot.pose, "steps": np.array(sim.robot.issued_steps, dtype=float)}
+
+    def record(s):
+        steps = np.array(s.robot.issued_steps, dtype=float)
+        d = steps - state["steps"]
+        state["steps"] = steps
+        state["pose"] = integrate_steps(state["pose"], d[0], d[1], s.dims)
+        p, q = s.robot.pose, state["pose"]
+        truth.append((s.time, *laser_pose_in((p.x, p.y, p.yaw), turret.x, turret.y)))
+        odom.append((s.time, *laser_pose_in((q.x, q.y, q.yaw), turret.x, turret.y)))
+
+    record(sim)
+    sim.add_step_hook(record)
+    run = ScanRun(sim, {}, np.empty((0, 4)), np.empty((0, 4)), [])
+    drivers = {name: Driver(config) for name, config in (configs or {"default": DriverConfig.defaults()}).items()}
+    run.scans = {name: [] for name in drivers}
+
+    def pose_at(times):
+        return ScanRun._interpolate(np.array(odom), times)
+
+    def on_frame(frame, t):
+        run.frames.append((frame, t))
+        for name, driver in drivers.items():
+            run.scans[name] += [o.scan for o in driver.add_frame(frame, t, pose_at) if o.topic == "scan"]
+
+    InProcessHost(sim, nano, on_frame, poll_period)
+    sim.set_wheel_speeds(*wheel_speeds)
+    sim.run_for(duration)
+    run.truth, run.odom = np.array(truth), np.array(odom)
+    return run
+
+
+def tall_geometry(sim):
+    """(seg_a, seg_b, circ_center, circ_radius) of the obstacles that reach the scan plane."""
+    g = sim.world.geometry
+    h = sim.dims.turret.height_above_ground
+    seg = g.seg_height > h
+    circ = g.circ_height > h
+    return g.seg_a[seg], g.seg_b[seg], g.circ_center[circ], g.circ_radius[circ]
