@@ -188,3 +188,9 @@ def test_distance_to_geometry():
     seg_a, seg_b = np.array([[0.0, 0.0]]), np.array([[1.0, 0.0]])
     d = distance_to_geometry(points, seg_a, seg_b, np.array([[5.0, 5.0]]), np.array([0.25]))
     assert d == pytest.approx([0.2, 1.0, 0.25])
+
+
+def test_readme_parameter_table_is_the_code_one():
+    import os
+    readme = os.path.join(os.path.dirname(__file__), "..", "..", "README.md")
+    assert parameter_table() in open(readme).read()
