@@ -3,9 +3,9 @@
 // Forever: home on the fork light barrier, then sweep MAX_POSITION + 1 rays, one microstep per
 // loop at the pulse period of RUN_RPM. Between steps it reads the Sharp IR sensor and pings the
 // ultrasonic sensors; each step's (ir, us_left, us_right) goes into a ring buffer. The host asks
-// with a request and gets what the buffer holds; the frame format is documented in
-// src/three_sd_lidar/src/three_sd_lidar/protocol.py and the package README, and must stay
-// identical to it. When the host stops asking the turret stops and the Nano sleeps.
+// with a request and gets what the buffer holds; the frame format (lidar_protocol.h) is
+// documented in src/three_sd_lidar/src/three_sd_lidar/protocol.py and the package README, and
+// the host-side tests check the bytes are identical. When the host stops asking the turret stops and the Nano sleeps.
 //
 // Ultrasonic timing: an echo from 1 m takes 5.8 ms, longer than one step (3.4 ms). So the left
 // sensor pings on even steps and the right one on odd steps, each echo is timed by pin-change
@@ -13,7 +13,8 @@
 
 #include <avr/interrupt.h>
 #include <avr/sleep.h>
-#include <util/crc16.h>
+
+#include "lidar_protocol.h"
 
 // --- pins -------------------------------------------------------------------------------------
 const uint8_t STEP_PIN = 3;
@@ -46,25 +47,18 @@ const float AREF_NOMINAL = 3.46;         // AREF is wired to the 3.3 V pin; meas
 const float BANDGAP_VOLTS = 1.1;         // internal reference used to track AREF drift
 const uint8_t IR_SAMPLES = 3;            // ADC readings averaged per step
 const unsigned long US_MAX_ECHO_US = 2 * STEP_PULSE_US - 300;  // two steps minus trigger time
-const float US_CM_PER_US = 0.01715;      // half the speed of sound at 20 degC [cm/us]
 
 // --- host link --------------------------------------------------------------------------------
 const long BAUD = 115200;
 const unsigned long CONNECTION_TIMEOUT_MS = 1000;  // no request for this long: sleep
-const uint8_t REQUEST_SYNC = 0xA5;
-const uint8_t REQUEST_READ = 0x52;
-const uint8_t RESPONSE_SYNC_0 = 0x5A;
-const uint8_t RESPONSE_SYNC_1 = 0xA5;
-const uint8_t MAX_ENTRIES = 40;        // the protocol's limit
 // 14 + 8 * 6 = 62 bytes fit the 64-byte serial TX buffer, so answering never blocks stepping;
 // the host asks every 20 ms, when about five new entries are waiting.
 const uint8_t ENTRIES_PER_FRAME = 8;
+static_assert(ENTRIES_PER_FRAME <= lidar::MAX_ENTRIES, "more entries than the protocol allows");
 
 // --- ring buffer ------------------------------------------------------------------------------
 struct Entry {
-  uint16_t ir_mm;
-  uint16_t us_left_mm;
-  uint16_t us_right_mm;
+  lidar::Entry readings;
   uint16_t taken_ms;  // low 16 bits of millis() when the step was measured
 };
 
@@ -137,9 +131,7 @@ uint16_t readIrMillimetres() {
   uint16_t sum = 0;
   for (uint8_t i = 0; i < IR_SAMPLES; ++i) sum += analogRead(IR_PIN);
   const float voltage = aref * (sum / (float)IR_SAMPLES) / 1024.0;
-  if (voltage > SHARP_MAX_VOLTAGE || voltage <= SHARP_OFFSET) return 0;
-  const float cm = SHARP_SLOPE / (voltage - SHARP_OFFSET);
-  return (uint16_t)(cm * 10.0 + 0.5);
+  return lidar::sharpMillimetres(voltage, SHARP_SLOPE, SHARP_OFFSET, SHARP_MAX_VOLTAGE);
 }
 
 void triggerPing(uint8_t trig_pin, Echo &echo) {
@@ -156,8 +148,7 @@ uint16_t echoMillimetres(Echo &echo) {
   noInterrupts();
   const unsigned long width = echo.width_us;
   interrupts();
-  if (width == 0 || width > US_MAX_ECHO_US) return 0;
-  return (uint16_t)(width * US_CM_PER_US * 10.0 + 0.5);
+  return lidar::echoMillimetres(width, US_MAX_ECHO_US);
 }
 
 void pushEntry(const Entry &entry, uint16_t step) {
@@ -188,9 +179,9 @@ void finishPending(uint8_t slot) {
   Pending &p = pending[slot];
   if (!p.used) return;
   if (slot == 0) {
-    p.entry.us_left_mm = echoMillimetres(echo_left);
+    p.entry.readings.us_left_mm = echoMillimetres(echo_left);
   } else {
-    p.entry.us_right_mm = echoMillimetres(echo_right);
+    p.entry.readings.us_right_mm = echoMillimetres(echo_right);
   }
   pushEntry(p.entry, p.position);
   p.used = false;
@@ -201,9 +192,9 @@ void measureStep() {
   const uint8_t slot = position & 1;
   finishPending(slot);
   Pending &p = pending[slot];
-  p.entry.ir_mm = readIrMillimetres();
-  p.entry.us_left_mm = 0;
-  p.entry.us_right_mm = 0;
+  p.entry.readings.ir_mm = readIrMillimetres();
+  p.entry.readings.us_left_mm = 0;
+  p.entry.readings.us_right_mm = 0;
   p.entry.taken_ms = (uint16_t)millis();
   p.position = position;
   p.used = true;
@@ -214,66 +205,32 @@ void measureStep() {
   }
 }
 
-void writeLittle16(uint8_t *out, uint16_t value) {
-  out[0] = value & 0xFF;
-  out[1] = value >> 8;
-}
-
 void sendFrame() {
   const uint8_t n = ring_count < ENTRIES_PER_FRAME ? ring_count : ENTRIES_PER_FRAME;
   const uint8_t first = (ring_head + RING_SIZE - ring_count) % RING_SIZE;
   // The frame's newest entry is n - 1 after the oldest in the ring.
   const uint16_t frame_position = ring_last_position - (ring_count - n);
+  lidar::Entry entries[ENTRIES_PER_FRAME];
   uint16_t age = 0;
-  if (n > 0) {
-    const uint16_t taken = ring[(first + n - 1) % RING_SIZE].taken_ms;
-    age = (uint16_t)millis() - taken;
-  }
-  uint8_t header[14];
-  header[0] = RESPONSE_SYNC_0;
-  header[1] = RESPONSE_SYNC_1;
-  header[2] = n;
-  header[3] = sweep_number;
-  writeLittle16(header + 4, n > 0 ? frame_position : position);
-  writeLittle16(header + 6, MAX_POSITION);
-  writeLittle16(header + 8, (uint16_t)STEP_PULSE_US);
-  writeLittle16(header + 10, age);
-  uint16_t crc = 0xFFFF;
-  for (uint8_t i = 2; i < 12; ++i) crc = _crc_xmodem_update(crc, header[i]);
-  uint8_t payload[6];
-  for (uint8_t k = 0; k < n; ++k) {
-    const Entry &e = ring[(first + k) % RING_SIZE];
-    writeLittle16(payload, e.ir_mm);
-    writeLittle16(payload + 2, e.us_left_mm);
-    writeLittle16(payload + 4, e.us_right_mm);
-    for (uint8_t i = 0; i < 6; ++i) crc = _crc_xmodem_update(crc, payload[i]);
-  }
-  writeLittle16(header + 12, crc);
-  Serial.write(header, sizeof(header));
-  for (uint8_t k = 0; k < n; ++k) {
-    const Entry &e = ring[(first + k) % RING_SIZE];
-    writeLittle16(payload, e.ir_mm);
-    writeLittle16(payload + 2, e.us_left_mm);
-    writeLittle16(payload + 4, e.us_right_mm);
-    Serial.write(payload, sizeof(payload));
-  }
+  for (uint8_t k = 0; k < n; ++k) entries[k] = ring[(first + k) % RING_SIZE].readings;
+  if (n > 0) age = (uint16_t)millis() - ring[(first + n - 1) % RING_SIZE].taken_ms;
+  uint8_t frame[lidar::HEADER_SIZE + ENTRIES_PER_FRAME * lidar::ENTRY_SIZE];
+  const uint16_t size = lidar::encodeFrame(frame, entries, n, sweep_number,
+                                           n > 0 ? frame_position : position, MAX_POSITION,
+                                           (uint16_t)STEP_PULSE_US, age);
+  Serial.write(frame, size);
   ring_count -= n;
 }
 
-// Returns true when a complete request arrived (and answers it).
-bool serveRequests() {
-  static bool have_sync = false;
-  bool served = false;
+// Answers every complete request that arrived.
+void serveRequests() {
+  static lidar::RequestParser parser;
   while (Serial.available() > 0) {
-    const uint8_t byte = Serial.read();
-    if (have_sync && byte == REQUEST_READ) {
+    if (parser.feed(Serial.read())) {
       sendFrame();
       last_request_ms = millis();
-      served = true;
     }
-    have_sync = (byte == REQUEST_SYNC);
   }
-  return served;
 }
 
 void startHoming() {

@@ -42,17 +42,17 @@ def test_sketch_builds_without_warnings(build):
 
 def constant(name, source):
     match = re.search(rf"const \w+ {name} = (0x[0-9A-Fa-f]+|\d+);", source)
-    assert match, f"{name} not found in the sketch"
+    assert match, f"{name} not found"
     return int(match.group(1), 0)
 
 
-def test_sketch_speaks_the_host_protocol():
-    source = open(SKETCH).read()
-    assert bytes([constant("REQUEST_SYNC", source), constant("REQUEST_READ", source)]) == protocol.REQUEST
-    assert bytes([constant("RESPONSE_SYNC_0", source), constant("RESPONSE_SYNC_1", source)]) == protocol.SYNC
-    assert constant("MAX_ENTRIES", source) == protocol.MAX_ENTRIES
-    assert constant("ENTRIES_PER_FRAME", source) <= protocol.MAX_ENTRIES
-    assert f"uint8_t header[{protocol.HEADER_SIZE}]" in source
-    assert f"uint8_t payload[{protocol.ENTRY_SIZE}]" in source
-    # The CRC: CCITT-FALSE is avr-libc's xmodem update started from 0xFFFF.
-    assert "uint16_t crc = 0xFFFF;" in source and "_crc_xmodem_update" in source
+def test_firmware_constants_are_the_host_protocol_ones():
+    header = open(os.path.join(SKETCH_DIR, "lidar_protocol.h")).read()
+    assert bytes([constant("REQUEST_SYNC", header), constant("REQUEST_READ", header)]) == protocol.REQUEST
+    assert bytes([constant("RESPONSE_SYNC_0", header), constant("RESPONSE_SYNC_1", header)]) == protocol.SYNC
+    assert constant("MAX_ENTRIES", header) == protocol.MAX_ENTRIES
+    assert constant("HEADER_SIZE", header) == protocol.HEADER_SIZE
+    assert constant("ENTRY_SIZE", header) == protocol.ENTRY_SIZE
+    # A full frame must fit the 64-byte serial TX buffer so that answering never blocks stepping.
+    per_frame = constant("ENTRIES_PER_FRAME", open(SKETCH).read())
+    assert protocol.HEADER_SIZE + per_frame * protocol.ENTRY_SIZE < 64
