@@ -155,3 +155,27 @@ def test_motion_compensation_cuts_the_smear_of_a_turn_in_place_threefold():
                     for s in run.scans[on][1:]]  # the first scan starts while the robot speeds up
         deviation[on] = float(np.mean(per_scan))
     assert deviation[False] > 3.0 * deviation[True], deviation
+
+
+def test_device_on_the_simulators_device_layer():
+    from rosshaun_sim.devices import MemoryPort, available_devices, create_device
+    from rosshaun_sim.simulation import Simulation
+    from rosshaun_sim.world import load_world
+    assert "nano_lidar" in available_devices()
+    sim = Simulation(load_world("small_lawn"), seed=1)
+    device = create_device("nano_lidar", sim, sweep_period=2.0)
+    port = MemoryPort()
+    device.attach(port)
+    sim.add_device(device)
+    decoder = FrameDecoder()
+    frames = []
+    for _ in range(300):  # 3 s of sim time, a request every 20 ms
+        if round(sim.time * 100) % 2 == 0:
+            port.host_write(REQUEST)
+        sim.step()
+        frames += decoder.feed(port.host_read())
+    assert decoder.stats.dropped == 0 and any(f.ends_sweep for f in frames)
+    steps = [f.first_position + k for f in frames if f.sweep == frames[-1].sweep - 1 for k in range(len(f.entries))]
+    assert steps == list(range(470))
+    with pytest.raises(ValueError, match="nano_lidar"):
+        create_device("nano_lidar", sim, sweep_periode=2.0)

@@ -22,6 +22,7 @@ from three_sd_lidar.sharp import SharpEquation
 from rosshaun_description.dimensions import load_dimensions
 
 from ..raycast import cast_rays
+from . import SerialDevice, register_device
 
 
 class TurretPhysics(Protocol):
@@ -245,6 +246,34 @@ def _clamp(metres: float) -> float:
     if not metres or metres < 0 or math.isnan(metres) or math.isinf(metres):
         return 0.0
     return min(round(metres * 1000.0), 0xFFFF) / 1000.0
+
+
+@register_device("nano_lidar")
+class NanoLidarDevice(SerialDevice):
+    """The emulated Nano on the simulator's device layer (a pty at 115200 baud on sim time).
+
+    Options (``devices: {nano_lidar: {...}}`` of the simulator node, or ``start_device``): the
+    fields of :class:`NanoLidarConfig` (e.g. ``sweep_period: 2.0``).
+    """
+    baudrate = 115200
+
+    def __init__(self, sim, **options):
+        options = dict(options)
+        options.pop("link", None)  # the port's, not ours
+        try:
+            config = NanoLidarConfig(**options)
+        except TypeError as error:
+            raise ValueError(f"nano_lidar: bad option: {error}") from None
+        super().__init__(sim, **options)
+        self.nano = NanoLidar(SimTurretPhysics(sim), config, start_time=sim.time)
+
+    def on_receive(self, data: bytes, now: float):
+        answer = self.nano.receive(data, now)
+        if answer:
+            self.send(answer)
+
+    def update(self, now: float):
+        self.nano.advance(now)
 
 
 class InProcessHost:
