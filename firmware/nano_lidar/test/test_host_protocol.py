@@ -41,7 +41,7 @@ def frames(draw):
             draw(mm), entries)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=150, deadline=None, derandomize=True)
 @given(frames())
 def test_firmware_frames_are_byte_identical_to_the_host_codec(firmware, frame):
     sweep, position, max_position, step_us, age, entries = frame

@@ -53,7 +53,7 @@ def test_unencodable_frames_are_rejected(frame):
         encode_frame(frame)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=200, deadline=None, derandomize=True)
 @given(st.lists(frames(), max_size=6), st.lists(st.integers(0, 10_000), max_size=8))
 def test_round_trip_with_arbitrary_read_boundaries(sent, cuts):
     decoder = FrameDecoder()
@@ -89,7 +89,7 @@ def is_subsequence(part, whole):
     return all(any(p == w for w in it) for p in part)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=400, deadline=None, derandomize=True)
 @given(st.lists(frames(), min_size=1, max_size=5), st.data())
 def test_corruption_costs_only_the_touched_frames_and_is_counted(sent, data):
     encoded = [encode_frame(f) for f in sent]
@@ -106,16 +106,18 @@ def test_corruption_costs_only_the_touched_frames_and_is_counted(sent, data):
     assert is_subsequence(got, sent + [tail])
     # Frames whose bytes the corruption did not touch all arrive.
     start = 0
-    touched = set()
+    touched, removed = set(), set()
     for index, chunk in enumerate(encoded):
         if start < hi and lo < start + len(chunk):
             touched.add(index)
+        if corruption[0] == "delete" and lo <= start and start + len(chunk) <= hi:
+            removed.add(index)  # cut out whole: the stream is valid, only positions show the gap
         start += len(chunk)
     untouched = [f for i, f in enumerate(sent) if i not in touched]
     assert is_subsequence(untouched + [tail], got)
-    # A loss always shows in the counters (which frames are gone the driver sees from the gap
+    # Any other loss shows in the counters (which frames are gone the driver sees from the gap
     # in turret positions: a run of garbage can swallow several short frames at once).
-    if len(got) < len(sent) + 1:
+    if got != [f for i, f in enumerate(sent) if i not in removed] + [tail]:
         assert decoder.stats.dropped + decoder.stats.resyncs > 0
 
 

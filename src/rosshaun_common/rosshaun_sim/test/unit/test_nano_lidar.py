@@ -20,12 +20,12 @@ class RoundRoom:
         self.radius = radius
         self.ir_calls = []
 
-    def ir_range(self, time, bearing):
-        self.ir_calls.append((time, bearing))
-        return self.radius
+    def ir_ranges(self, times, bearings):
+        self.ir_calls += list(zip(times, bearings))
+        return np.full(len(times), self.radius)
 
-    def us_range(self, time, bearing):
-        return self.radius if self.radius < 1.5 else 0.0
+    def us_ranges(self, times, bearings):
+        return np.full(len(times), self.radius if self.radius < 1.5 else 0.0)
 
 
 def poll(nano, start, end, period=0.02, decoder=None):

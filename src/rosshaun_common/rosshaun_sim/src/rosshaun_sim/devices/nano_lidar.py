@@ -26,13 +26,14 @@ from . import SerialDevice, register_device
 
 
 class TurretPhysics(Protocol):
-    """What the emulator needs from the simulator; bearings are in laser_link [rad]."""
+    """What the emulator needs from the simulator, vectorised over the turret steps due since
+    the last update: ``times`` (N,) sim times [s], ``bearings`` (N,) in laser_link [rad]."""
 
-    def ir_range(self, time: float, bearing: float) -> float:
-        """The Sharp sensor's range [m] (0 = no reading) at sim ``time``."""
+    def ir_ranges(self, times: np.ndarray, bearings: np.ndarray) -> np.ndarray:
+        """The Sharp sensor's ranges [m] (0 = no reading), each at its own time."""
 
-    def us_range(self, time: float, bearing: float) -> float:
-        """An ultrasonic sensor's range [m] (0 = no echo) at sim ``time``."""
+    def us_ranges(self, times: np.ndarray, bearings: np.ndarray) -> np.ndarray:
+        """Ultrasonic ranges [m] (0 = no echo), each at its own time."""
 
 
 class SimTurretPhysics:
@@ -50,33 +51,35 @@ class SimTurretPhysics:
     def _record(self, sim):
         self._previous, self._current = self._current, (sim.time, sim.robot.pose)
 
-    def turret_pose(self, time: float):
-        """(x, y, yaw) of the turret axis in the map frame at ``time`` (within the last step)."""
+    def turret_poses(self, times):
+        """(origins (N, 2), yaws (N,)) of the turret axis in the map frame at ``times`` (within
+        the last physics step)."""
         (t0, p0), (t1, p1) = self._previous, self._current
-        f = 0.0 if t1 <= t0 else min(1.0, max(0.0, (time - t0) / (t1 - t0)))
+        times = np.asarray(times, dtype=float)
+        f = np.zeros_like(times) if t1 <= t0 else np.clip((times - t0) / (t1 - t0), 0.0, 1.0)
         yaw = p0.yaw + f * math.remainder(p1.yaw - p0.yaw, 2.0 * math.pi)
         x, y = p0.x + f * (p1.x - p0.x), p0.y + f * (p1.y - p0.y)
         t = self.sim.dims.turret
-        c, s = math.cos(yaw), math.sin(yaw)
-        return x + c * t.x - s * t.y, y + s * t.x + c * t.y, yaw
+        c, s = np.cos(yaw), np.sin(yaw)
+        return np.column_stack([x + c * t.x - s * t.y, y + s * t.x + c * t.y]), yaw
 
-    def ir_range(self, time: float, bearing: float) -> float:
+    def ir_ranges(self, times, bearings):
         sim = self.sim
-        x, y, yaw = self.turret_pose(time)
+        origins, yaw = self.turret_poses(times)
         sharp = sim.sensors.sharp
-        hits = cast_rays(sim.world.geometry, (x, y), [yaw + bearing], sharp.config.max_range * 1.5,
-                         sim.dims.turret.height_above_ground)
+        hits = cast_rays(sim.world.geometry, origins, yaw + np.asarray(bearings, dtype=float),
+                         sharp.config.max_range * 1.5, sim.dims.turret.height_above_ground)
         env = sim.world.environment
-        voltage = float(sharp.voltage(hits, env.sun if env.outdoor else 0.0, sim.rng)[0])
-        return self.equation.distance_cm(voltage) / 100.0
+        voltage = sharp.voltage(hits, env.sun if env.outdoor else 0.0, sim.rng)
+        return np.asarray(self.equation.distance_cm(voltage)) / 100.0
 
-    def us_range(self, time: float, bearing: float) -> float:
+    def us_ranges(self, times, bearings):
         sim = self.sim
-        x, y, yaw = self.turret_pose(time)
+        origins, yaw = self.turret_poses(times)
         env = sim.world.environment
-        return sim.sensors.turret_ultrasonic.measure(sim.world.geometry, (x, y), yaw + bearing,
-                                                     sim.dims.turret.height_above_ground,
-                                                     env.humidity, env.outdoor, sim.rng)
+        return sim.sensors.turret_ultrasonic.measure_many(
+            sim.world.geometry, origins, yaw + np.asarray(bearings, dtype=float),
+            sim.dims.turret.height_above_ground, env.humidity, env.outdoor, sim.rng)
 
 
 @dataclass(frozen=True)
@@ -153,14 +156,23 @@ class NanoLidar:
     def turret_angle(self, step: int) -> float:
         return self.config.sweep_min + step * self.config.step_angle
 
-    def _measure(self, step: int, t: float):
-        angle = self.turret_angle(step)
-        offset = self.config.ultrasonic_offset
-        ir = self.physics.ir_range(t, angle)
-        left = self.physics.us_range(t, angle + offset) if step % 2 == 0 else 0.0
-        right = self.physics.us_range(t, angle - offset) if step % 2 == 1 else 0.0
-        entry = Entry(_clamp(ir), _clamp(left), _clamp(right))
-        self._pending.append(_Buffered(self.sweep_number, step, entry, t, t + self.config.echo_steps * self.config.step_period))
+    def _measure(self, steps, times):
+        """Readings of the steps due since the last update, in one call per sensor kind."""
+        if not steps:
+            return
+        steps = np.asarray(steps)
+        times = np.asarray(times, dtype=float)
+        angle = self.config.sweep_min + steps * self.config.step_angle
+        even = steps % 2 == 0
+        # The left sensor pings on even steps, the right one on odd steps (as the firmware).
+        us_bearing = np.where(even, angle + self.config.ultrasonic_offset, angle - self.config.ultrasonic_offset)
+        ir = self.physics.ir_ranges(times, angle)
+        us = self.physics.us_ranges(times, us_bearing)
+        wait = self.config.echo_steps * self.config.step_period
+        for k, step in enumerate(steps):
+            left, right = (us[k], 0.0) if even[k] else (0.0, us[k])
+            entry = Entry(_clamp(ir[k]), _clamp(left), _clamp(right))
+            self._pending.append(_Buffered(self.sweep_number, int(step), entry, float(times[k]), float(times[k]) + wait))
 
     def advance(self, t: float):
         """Run the turret up to sim time ``t``."""
@@ -170,14 +182,17 @@ class NanoLidar:
         if not self._sleeping and t - self._last_request > c.connection_timeout:
             self._fall_asleep(self._last_request + c.connection_timeout)
         if not self._sleeping:
+            due_steps, due_times = [], []
             while self._homing_until is None and self._next_step <= c.max_position:
                 step_time = self._sweep_start + self._next_step * c.step_period
                 if step_time > t:
                     break
                 if self._next_step == 0:
                     self.sweep_number = (self.sweep_number + 1) % 256
-                self._measure(self._next_step, step_time)
+                due_steps.append(self._next_step)
+                due_times.append(step_time)
                 self._next_step += 1
+            self._measure(due_steps, due_times)
             if self._homing_until is None and self._next_step > c.max_position:
                 # Homing starts after the last entry's echo window; the ring may still hold data.
                 end = self._sweep_start + (c.max_position + c.echo_steps) * c.step_period
