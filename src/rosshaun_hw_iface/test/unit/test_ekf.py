@@ -1,0 +1,93 @@
+"""The odometry-fusion EKF: dead reckoning, gyro bias at standstill, turns, yaw jump rejection."""
+import math
+
+import numpy as np
+import pytest
+
+from rosshaun_hw_iface.ekf import EkfParams, OdomEkf, ParameterError
+
+
+def ekf(**overrides):
+    return OdomEkf(EkfParams.from_params(lambda name, default: overrides.get(name, default)))
+
+
+def test_odometry_alone_dead_reckons_a_straight_line():
+    f = ekf()
+    for i in range(101):
+        f.update_odometry(0.3, 0.0, i * 0.05)
+    assert f.x == pytest.approx(1.5, rel=0.01)
+    assert abs(f.y) < 1e-9 and abs(f.yaw) < 1e-9
+
+
+def test_gyro_bias_is_learnt_while_standing_still():
+    f = ekf()
+    rng = np.random.default_rng(3)
+    t = 0.0
+    for _ in range(30 * 50):  # 30 s at 50 Hz, odometry at 25 Hz
+        t += 0.02
+        f.update_gyro(0.012 + rng.normal(0, 0.003), t)
+        if round(t / 0.02) % 2 == 0:
+            f.update_odometry(0.0, 0.0, t)
+    assert f.state[5] == pytest.approx(0.012, abs=0.001)
+    assert abs(f.yaw) < math.radians(0.5)
+
+
+def test_in_turns_the_heading_follows_the_gyro_rather_than_the_scrubbing_wheels():
+    f = ekf(imu_orientation_used=False)
+    t = 0.0
+    for _ in range(10 * 50):  # 10 s standing: the gyro bias (zero) is learnt
+        t += 0.02
+        f.update_gyro(0.0, t)
+        f.update_odometry(0.0, 0.0, t)
+    for _ in range(10 * 50):  # 10 s: wheels claim 1.0 rad/s, the body turns 0.95 rad/s
+        t += 0.02
+        f.update_gyro(0.95, t)
+        if round(t / 0.02) % 2 == 0:
+            f.update_odometry(0.0, 1.0, t)
+    true_yaw = math.atan2(math.sin(9.5), math.cos(9.5))
+    err = abs(math.atan2(math.sin(f.yaw - true_yaw), math.cos(f.yaw - true_yaw)))
+    assert err < math.radians(3.0)  # the wheels alone would be 0.5 rad off
+
+
+def test_an_imu_yaw_jump_is_rejected_and_the_offset_reanchored():
+    f = ekf()
+    t = 0.0
+    imu_yaw = 1.0  # the board's yaw about north; aligned on the first sample
+    for _ in range(100):
+        t += 0.02
+        f.update_gyro(0.0, t)
+        f.update_imu_yaw(imu_yaw, t)
+        f.update_odometry(0.0, 0.0, t)
+    assert f.rejected["imu_yaw"] == 0
+    for _ in range(100):  # the board's yaw jumps by 0.6 rad, the robot does not turn
+        t += 0.02
+        f.update_gyro(0.0, t)
+        f.update_imu_yaw(imu_yaw + 0.6, t)
+        f.update_odometry(0.0, 0.0, t)
+    assert abs(f.yaw) < math.radians(0.5)
+    assert f.reanchored == 1
+    assert f.rejected["imu_yaw"] == f.params.imu_yaw_reanchor
+    assert f.accepted["imu_yaw"] > 150  # after re-anchoring the new level is used again
+
+
+def test_a_gyro_spike_is_gated():
+    f = ekf(imu_orientation_used=False)
+    t = 0.0
+    for _ in range(50):
+        t += 0.02
+        f.update_gyro(0.0, t)
+        f.update_odometry(0.3, 0.0, t)
+    assert not f.update_gyro(5.0, t + 0.02)
+    assert f.rejected["gyro"] == 1
+
+
+def test_pose_covariance_layout():
+    cov = ekf().pose_covariance()
+    assert len(cov) == 36
+    assert cov[0] > 0 and cov[7] > 0 and cov[35] > 0 and cov[14] == 1e6
+
+
+@pytest.mark.parametrize("name, value", [("gate", 0.0), ("freq", -1), ("publish_tf", "yes"), ("output_frame", "")])
+def test_bad_parameters_are_named(name, value):
+    with pytest.raises(ParameterError, match=f"~{name}"):
+        ekf(**{name: value})
