@@ -4,3 +4,12 @@ project(rosshaun_hw_iface)
 find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
+
+# Mega controller issue: interface node, state_mux, Razor IMU driver, odometry fusion.
+catkin_install_python(PROGRAMS
+  nodes/rosshaun_hw_iface_node
+  nodes/state_mux
+  nodes/razor_imu
+  nodes/odom_fusion
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
