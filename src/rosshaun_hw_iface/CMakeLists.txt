@@ -13,3 +13,6 @@ catkin_install_python(PROGRAMS
   nodes/odom_fusion
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# rosserial bridge
+catkin_install_python(PROGRAMS nodes/serial_node DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
