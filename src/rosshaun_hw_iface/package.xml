@@ -14,7 +14,6 @@
   <depend>geometry_msgs</depend>
   <depend>rosshaun_msgs</depend>
   <exec_depend>python3-serial</exec_depend>
-  <depend>diagnostic_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>rosshaun_description</depend>
   <exec_depend>python3-yaml</exec_depend>
