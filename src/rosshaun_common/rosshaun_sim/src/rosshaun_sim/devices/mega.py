@@ -88,6 +88,9 @@ class EmulatedMega:
         self._srf_cm = [0, 0, 0, 0]
         self._srf_time = [0.0, 0.0, 0.0, 0.0]
         self._applied = None
+        self.last_setpoint_time = None  # sim time of the host's last setpoint
+        self.state_since = 0.0          # sim time of the last change of state
+        self._last_state = self.controller.state
 
     @property
     def port_path(self) -> str:
@@ -110,6 +113,7 @@ class EmulatedMega:
 
     # --- host side -----------------------------------------------------------------------------
     def _on_setpoint(self, msg):
+        self.last_setpoint_time = self.sim.time
         self.controller.note_sync(self._now_ms())
         left, right = float(msg.left), float(msg.right)
         if math.isfinite(left) and math.isfinite(right):
@@ -146,6 +150,9 @@ class EmulatedMega:
         self._buttons_were = (start, reset)
 
     def _apply(self):
+        if self.controller.state != self._last_state:
+            self._last_state = self.controller.state
+            self.state_since = self.sim.time
         # The blade relay opens in the same loop as the bumper closes: the firmware does it.
         self.sim.blade_on = self.controller.cutter_relay
         command = self.controller.command if self.controller.drive_relay else (0.0, 0.0)
