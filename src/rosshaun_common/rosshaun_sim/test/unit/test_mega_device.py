@@ -7,6 +7,7 @@ from rosshaun_msgs.msg import StepperSetpoint
 from rosshaun_msgs.srv import MowerStateRequest
 
 from rosshaun_hw_iface.rosserial.loopback import LoopbackLink
+from rosshaun_sim.devices import create_device
 from rosshaun_sim.devices.mega import EmulatedMega
 from rosshaun_sim.robot import RobotNoise
 from rosshaun_sim.simulation import SimConfig, Simulation
@@ -21,9 +22,10 @@ class LoopbackPort:
         self.path = "<loopback>"
 
     def write(self, data):
-        self.link.to_bridge.put(data)
+        self.link.to_bridge.put(bytes(data))
+        return len(data)
 
-    def read(self, timeout):
+    def read(self):
         return self.link.read(0.0)
 
     def close(self):
@@ -35,7 +37,9 @@ class Rig:
         self.sim = Simulation(load_world("small_lawn"), config=SimConfig(robot_noise=RobotNoise.none()), seed=1,
                               start=start)
         self.link = LoopbackLink()
-        self.mega = EmulatedMega(self.sim, LoopbackPort(self.link))
+        self.mega = create_device("mega", self.sim)
+        assert isinstance(self.mega, EmulatedMega)
+        self.mega.attach(LoopbackPort(self.link))
         self.sim.add_device(self.mega)
         self.link.bridge.connected()
         self.run(0.2)

@@ -15,19 +15,22 @@ the simulation's clock, and is wired to the simulated robot:
   the state machine's events; the cutter relay -> ``sim.blade_on``;
 * ``ardu_status`` at 10 Hz and the ``mower_state`` service.
 
-Attach with ``mega = EmulatedMega(sim); sim.add_device(mega)``; ``mega.port_path`` is the path
-for the bridge's ``~port``.
+It is the registered device ``mega`` of the device layer (bytes paced at 57600 baud on sim time)::
+
+    mega = start_device("mega", sim, link="/tmp/rosshaun/mega")   # serial_node ~port: that link
+    mega.e_switch = True                                          # press the e-switch
 """
 import math
-import os
-import tty
 
 import numpy as np
 from rosshaun_msgs.msg import SrfRaw, Status, StepperFeedback, StepperSetpoint
 from rosshaun_msgs.srv import MowerState, MowerStateResponse
 
 from rosshaun_hw_iface.mega_fsm import MegaController
-from rosshaun_hw_iface.rosserial.client import FdLink, NodeHandle
+from rosshaun_hw_iface.rosserial.client import NodeHandle
+
+from . import register_device
+from .base import SerialDevice
 
 FEEDBACK_PERIOD = 0.05   # [s] stepper_feedback, as the firmware
 STATUS_PERIOD = 0.1      # [s] ardu_status
@@ -36,46 +39,19 @@ LINK_TIMEOUT_MS = 450    # the firmware's link watchdog
 SRF_ORDER = ("left_front", "left_middle_front", "right_middle_front", "right_front")  # SrfRaw indices
 
 
-class PtyPort:
-    """A pseudo-terminal in raw mode: the emulator holds the master, a driver opens ``path``."""
+@register_device("mega")
+class EmulatedMega(SerialDevice):
+    baudrate = 57600  # rosserial_arduino's default, as serial_node's ~baud
 
-    def __init__(self):
-        self.master, self._slave = os.openpty()
-        tty.setraw(self._slave)
-        self.path = os.ttyname(self._slave)
-        os.set_blocking(self.master, False)
-        self.link = FdLink(self.master)
-
-    def write(self, data):
-        try:
-            self.link.write(data)
-        except (BlockingIOError, OSError):
-            pass  # nobody reading (the driver is down): the bytes are lost, as on a real UART
-
-    def read(self, timeout):
-        try:
-            return self.link.read(timeout)
-        except (BlockingIOError, OSError):
-            return b""
-
-    def close(self):
-        for fd in (self.master, self._slave):
-            try:
-                os.close(fd)
-            except OSError:
-                pass
-
-
-class EmulatedMega:
-    def __init__(self, sim, port=None):
-        self.sim = sim
-        self.port = port or PtyPort()
+    def __init__(self, sim, **options):
+        super().__init__(sim, **options)
         self.controller = MegaController(LINK_TIMEOUT_MS)
         self.e_switch = False      # the hardware e-switch (True = pressed)
         self.button_start = False
         self.button_reset = False
         self._buttons_were = (False, False)
-        self.nh = NodeHandle(self.port.write, clock=self._clock, read=self.port.read)
+        # The owner feeds the client (on_receive); its bytes leave through send() at the baud rate.
+        self.nh = NodeHandle(self.send, clock=self._clock)
         self._feedback = self.nh.advertise("stepper_feedback", StepperFeedback)
         self._status = self.nh.advertise("ardu_status", Status)
         self._srf = self.nh.advertise("srf_raw", SrfRaw)
@@ -95,6 +71,9 @@ class EmulatedMega:
     @property
     def port_path(self) -> str:
         return self.port.path
+
+    def on_receive(self, data, now):
+        self.nh.receive(data)
 
     @property
     def state(self) -> str:
@@ -126,8 +105,8 @@ class EmulatedMega:
         return MowerStateResponse(accepted=accepted, state=self.controller.state_code, message=why)
 
     # --- one physics step --------------------------------------------------------------------------
-    def step(self, time):
-        self.nh.spin_once(timeout=0.0)
+    def update(self, time):
+        self.nh.spin_once()  # time sync upkeep (the bytes came in through on_receive)
         self._read_buttons()
         self.controller.update(self._now_ms(), bumper=bool(self.sim.robot.bumper_closed), e_switch=self.e_switch)
         self._apply()
@@ -192,6 +171,3 @@ class EmulatedMega:
                      loop_time_us=0, sync_age_ms=min(c.sync_age(self._now_ms()), 0xFFFFFFFF))
         self._stamp(msg.header)
         self._status.publish(msg)
-
-    def close(self):
-        self.port.close()

@@ -6,13 +6,15 @@ on-board DCM yaw with drift and, when switched on, the thesis's yaw jumps), in t
 (x forward, y right, z down; degrees, raw accelerometer counts at 256 per g, gyro in rad/s). It
 answers the firmware's ``#o0`` / ``#o1`` (stop / start streaming); other commands are ignored.
 ``garble_probability`` puts line noise into that fraction of lines, to exercise the driver's
-resync. The driver (``rosshaun_hw_iface.razor``) opens ``port_path``.
+resync. The driver (``rosshaun_hw_iface.razor``) opens the pty; it is the registered device
+``razor_imu`` (57600 baud, the Razor AHRS default): ``start_device("razor_imu", sim, link=...)``.
 """
 import math
 
 from rosshaun_hw_iface.razor import format_line
 
-from .mega import PtyPort
+from . import register_device
+from .base import SerialDevice
 
 OUTPUT_PERIOD = 0.02          # [s] Razor AHRS output interval
 COUNTS_PER_G = 256.0
@@ -28,11 +30,13 @@ def board_line(reading) -> bytes:
                        (ax / per_count, -ay / per_count, -az / per_count), (gx, -gy, -gz))
 
 
-class EmulatedRazor:
-    def __init__(self, sim, port=None, garble_probability=0.0):
-        self.sim = sim
-        self.port = port or PtyPort()
-        self.garble_probability = garble_probability
+@register_device("razor_imu")
+class EmulatedRazor(SerialDevice):
+    baudrate = 57600
+
+    def __init__(self, sim, garble_probability=0.0, **options):
+        super().__init__(sim, **options)
+        self.garble_probability = float(garble_probability)
         self.streaming = True
         self.lines = 0
         self._next = 0.0
@@ -42,8 +46,8 @@ class EmulatedRazor:
     def port_path(self) -> str:
         return self.port.path
 
-    def step(self, time):
-        self._commands = (self._commands + self.port.read(0.0))[-64:]
+    def on_receive(self, data, now):
+        self._commands = (self._commands + data)[-64:]
         while b"#o" in self._commands:
             i = self._commands.index(b"#o")
             if len(self._commands) < i + 3:
@@ -52,6 +56,8 @@ class EmulatedRazor:
             if flag in (b"0", b"1"):
                 self.streaming = flag == b"1"
             self._commands = self._commands[i + 3:]
+
+    def update(self, time):
         if time < self._next:
             return
         self._next = time + OUTPUT_PERIOD
@@ -61,8 +67,5 @@ class EmulatedRazor:
         if self.garble_probability > 0 and self.sim.rng.random() < self.garble_probability:
             cut = int(self.sim.rng.integers(1, len(line)))
             line = line[:cut] + bytes(self.sim.rng.integers(0, 256, 5).astype("uint8")) + line[cut:]
-        self.port.write(line)
+        self.send(line)
         self.lines += 1
-
-    def close(self):
-        self.port.close()
