@@ -137,3 +137,9 @@ def test_e_switch_latches_error_until_reset_with_the_switch_released():
     rig.run(0.5, setpoint=(2.0, 2.0))
     assert rig.mega.state == "ERROR"
     assert rig.mower_state(reset=True).accepted and rig.mega.state == "IDLE"
+
+
+def test_the_simulator_finds_both_emulators_by_name():
+    from rosshaun_sim.devices import available_devices
+
+    assert {"mega", "razor_imu"} <= set(available_devices())
