@@ -27,4 +27,6 @@
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-genmsg</exec_depend>
   <test_depend>python3-hypothesis</test_depend>
+  <!-- Mega controller rostests run the emulated Mega in the simulator -->
+  <test_depend>rosshaun_sim</test_depend>
 </package>
