@@ -37,9 +37,10 @@ PARAMETERS = (
     ("base_footprint_frame", "base_link", "robot frame the fused pose is of"),
     ("freq", 30.0, "output rate [Hz]"),
     ("sensor_timeout", 1.0, "a sensor silent for longer is left out [s]"),
+    ("delay", 0.15, "measurements are fused in stamp order this long after their stamp [s]"),
     ("odom_used", True, "fuse the wheel odometry"),
     ("imu_used", True, "fuse the IMU gyro yaw rate"),
-    ("imu_orientation_used", True, "also fuse the IMU's own yaw, innovation-gated"),
+    ("imu_orientation_used", False, "also fuse the IMU's own yaw, innovation-gated (sensitive to IMU stamp latency)"),
     ("publish_tf", False, "broadcast output_frame -> base_footprint_frame (then disable the interface node's TF)"),
     ("accel_noise", 0.5, "process noise: linear acceleration [m/s^2 / sqrt(Hz)]"),
     ("angular_accel_noise", 1.5, "process noise: angular acceleration [rad/s^2 / sqrt(Hz)]"),
@@ -69,6 +70,7 @@ class EkfParams:
     base_footprint_frame: str
     freq: float
     sensor_timeout: float
+    delay: float
     odom_used: bool
     imu_used: bool
     imu_orientation_used: bool
