@@ -28,5 +28,6 @@
   <exec_depend>python3-genmsg</exec_depend>
   <test_depend>python3-hypothesis</test_depend>
   <!-- Mega controller rostests run the emulated Mega in the simulator -->
-  <test_depend>rosshaun_sim</test_depend>
+  <!-- The rostests also run rosshaun_sim, which exec-depends on this package (its emulated Mega
+       imports our rosserial client), so declaring it here would be a dependency cycle. -->
 </package>

@@ -23,4 +23,5 @@
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <exec_depend>three_sd_lidar</exec_depend>
+  <exec_depend>rosshaun_hw_iface</exec_depend>
 </package>
