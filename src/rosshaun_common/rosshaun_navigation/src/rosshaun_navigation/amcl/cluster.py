@@ -58,16 +58,29 @@ def weighted_stats(poses, weights):
 
 
 def clusters(poses, weights):
-    """All clusters, heaviest first."""
+    """All clusters, heaviest first; the statistics of all clusters in one pass (bincount)."""
     labels = cluster_labels(poses)
-    total = weights.sum()
+    n = labels.max() + 1
+    w = weights / weights.sum()
+    x, y, yaw = poses[:, 0], poses[:, 1], poses[:, 2]
+
+    def total(values):
+        return np.bincount(labels, weights=w * values, minlength=n)
+
+    wsum = np.bincount(labels, weights=w, minlength=n)
+    keep = np.flatnonzero(wsum > 0.0)
+    safe = np.where(wsum > 0.0, wsum, 1.0)
+    mx, my = total(x) / safe, total(y) / safe
+    mc, ms = total(np.cos(yaw)) / safe, total(np.sin(yaw)) / safe
+    vxx = np.maximum(total(x * x) / safe - mx * mx, 0.0)
+    vyy = np.maximum(total(y * y) / safe - my * my, 0.0)
+    vxy = total(x * y) / safe - mx * my
+    resultant = np.minimum(np.hypot(mc, ms), 1.0)
+    with np.errstate(divide="ignore"):
+        vaa = np.where(resultant > 0.0, -2.0 * np.log(resultant), (math.pi ** 2) / 3.0)
+    counts = np.bincount(labels, minlength=n)
     result = []
-    for label in np.unique(labels):
-        member = labels == label
-        wsum = weights[member].sum()
-        if wsum <= 0.0:
-            continue
-        mean, cov = weighted_stats(poses[member], weights[member])
-        result.append(Cluster(float(wsum / total), mean, cov, int(member.sum())))
-    result.sort(key=lambda cl: -cl.weight)
+    for k in keep[np.argsort(-wsum[keep], kind="stable")]:
+        cov = np.array([[vxx[k], vxy[k], 0.0], [vxy[k], vyy[k], 0.0], [0.0, 0.0, vaa[k]]])
+        result.append(Cluster(float(wsum[k]), np.array([mx[k], my[k], math.atan2(ms[k], mc[k])]), cov, int(counts[k])))
     return result

@@ -231,7 +231,9 @@ class AugmentedMcl:
             self.weights = weighted / total
         else:
             self.weights = np.full(len(self.poses), 1.0 / len(self.poses))
-        self.update_averages(self._w_avg)
+        if len(beams.ranges) or report.used_fix:
+            # no valid beam and no fix: nothing was measured, so the averages stay
+            self.update_averages(self._w_avg)
 
     def update_averages(self, w_avg):
         """Listing 3.1 lines 10-11 (the first w_avg initialises both averages)."""

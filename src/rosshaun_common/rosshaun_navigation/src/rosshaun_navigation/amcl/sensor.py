@@ -60,6 +60,7 @@ class LaserModel:
         self.occupied = grid.occupied()
         self.free = grid.free()
         self.distance = self._distance_field()
+        self._tables_for = None
 
     def _distance_field(self):
         """Metres from each cell to the nearest occupied cell, capped at max_dist."""
@@ -87,19 +88,40 @@ class LaserModel:
             return np.ones(len(poses))
         if self.model == "beam":
             pz = self._beam_pz(poses, beams, laser_pose)
-        else:
-            pz = self._field_pz(poses, beams, laser_pose)
+            return 1.0 + (pz ** 3).sum(axis=1)
         if self.model == "likelihood_field_prob":
-            return np.exp(np.log(pz).sum(axis=1))
-        return 1.0 + (pz ** 3).sum(axis=1)
+            return np.exp(self._field_lookup(poses, beams, laser_pose, "log").sum(axis=1))
+        return 1.0 + self._field_lookup(poses, beams, laser_pose, "cube").sum(axis=1)
+
+    def _field_tables(self, range_max):
+        """pz, log pz and pz^3 of every cell for end points there, padded by one cell of the
+        max-distance value (end points off the grid); cached per range_max."""
+        if self._tables_for != range_max:
+            pz = self.z_hit * np.exp(-(self.distance ** 2) / (2.0 * self.sigma_hit ** 2)) + self.z_rand / range_max
+            outside = self.z_hit * math.exp(-(self.max_dist ** 2) / (2.0 * self.sigma_hit ** 2)) + self.z_rand / range_max
+            pz = np.pad(pz, 1, constant_values=outside)
+            self._tables = {"pz": pz.ravel(), "log": np.log(pz).ravel(), "cube": (pz ** 3).ravel()}
+            self._tables_for = range_max
+        return self._tables
+
+    def _field_lookup(self, poses, beams, laser_pose, kind):
+        """Table value (pz, log or cube) at every beam end point: N x B. The end point of beam b
+        from a particle at yaw t is laser + r_b (cos(t + a_b), sin(t + a_b)); expanding the sum
+        of angles needs the trigonometry of N yaws and B bearings instead of N x B angles."""
+        table = self._field_tables(beams.range_max)[kind]
+        inv = 1.0 / self.grid.resolution
+        lx, ly, lyaw = self._laser_poses(poses, laser_pose)
+        c, s = np.cos(lyaw)[:, None], np.sin(lyaw)[:, None]
+        rc = (beams.ranges * np.cos(beams.bearings) * inv)[None, :]
+        rs = (beams.ranges * np.sin(beams.bearings) * inv)[None, :]
+        rows, cols = self.distance.shape
+        # +1: the padding cell; clipping sends every point off the grid to the padding
+        col = np.clip((lx * inv + 1.0)[:, None] + c * rc - s * rs, 0.0, cols + 1.0).astype(np.intp)
+        row = np.clip((ly * inv + 1.0)[:, None] + s * rc + c * rs, 0.0, rows + 1.0).astype(np.intp)
+        return table.take(row * (cols + 2) + col)
 
     def _field_pz(self, poses, beams, laser_pose):
-        lx, ly, lyaw = self._laser_poses(poses, laser_pose)
-        angle = lyaw[:, None] + beams.bearings[None, :]
-        ex = lx[:, None] + beams.ranges[None, :] * np.cos(angle)
-        ey = ly[:, None] + beams.ranges[None, :] * np.sin(angle)
-        dist = self.lookup(self.distance, ex, ey, self.max_dist)
-        return self.z_hit * np.exp(-(dist * dist) / (2.0 * self.sigma_hit ** 2)) + self.z_rand / beams.range_max
+        return self._field_lookup(poses, beams, laser_pose, "pz")
 
     def lookup(self, raster, gx, gy, outside):
         """raster[row, col] at grid-frame points, ``outside`` where they fall off the grid."""
