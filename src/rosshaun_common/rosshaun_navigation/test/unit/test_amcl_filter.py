@@ -173,3 +173,25 @@ def test_parameters_are_validated_by_name():
         AmclParams.from_params(lambda name, default: "many" if name == "laser_max_beams" else default)
     p = AmclParams.from_params(lambda name, default: {"odom_model_type": "diff-corrected", "min_particles": 300.0}.get(name, default))
     assert p.odom_model_type == "diff-corrected" and p.min_particles == 300
+
+
+def test_scan_without_valid_beams_leaves_the_averages():
+    f = make(recovery_alpha_slow=0.01, recovery_alpha_fast=0.3)
+    f.init_gaussian((1.5, 2.0, 0.0), np.diag([0.01, 0.01, 0.005]))
+    f.update(np.zeros(3), scan(f, (1.5, 2.0, 0.0)), (0.0, 0.0, 0.0), force=True)
+    slow, fast = f.w_slow, f.w_fast
+    nothing = select_beams([np.inf, np.nan, 0.0], -0.1, 0.1, 0.05, 5.0, 60, keep_max_range=False)
+    report = f.update(np.array([0.3, 0.0, 0.0]), nothing, (0.0, 0.0, 0.0))
+    assert report.updated
+    assert (f.w_slow, f.w_fast) == (slow, fast)
+
+
+def test_kld_shrinks_a_converged_set_and_grows_a_spread_one():
+    f = make(seed=5, min_particles=100, max_particles=3000)
+    f.init_gaussian((1.7, 2.2, 0.1), np.diag([0.0004, 0.0004, 0.0001]))  # inside one bin
+    f.resample()
+    tight = len(f.poses)
+    f.init_uniform()
+    f.resample()
+    assert tight < 300
+    assert len(f.poses) == 3000
