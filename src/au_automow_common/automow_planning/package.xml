@@ -13,8 +13,16 @@
   <depend>nav_msgs</depend>
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2_ros</depend>
+  <depend>rosshaun_msgs</depend>
+  <depend>rosshaun_description</depend>
+  <depend>rosshaun_navigation</depend>
+  <depend>automow_maps</depend>
   <exec_depend>python3-shapely</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
 </package>
