@@ -1,0 +1,103 @@
+"""The blade interlock of ``cutter_control`` (no ROS): whether to ask state_mux for MOW.
+
+The blade may spin only while all of these hold, checked on every tick:
+
+* the whole cutter disc lies inside the cut area (not just its centre, not the boundary);
+* the controller reports RUN or MOW on ``ardu_status`` (so BLOCKED after a bumper hit, ERROR
+  after an e-stop, IDLE, SLEEP and INIT are never overridden), and that report is fresh;
+* the robot's pose is fresh and localization is confident: the largest eigenvalue of amcl's
+  x-y covariance is below ``max_position_variance``.
+
+    >>> from shapely.geometry import box
+    >>> check = BladeInterlock(box(0, 0, 10, 10), Cutter(0.3, 0.12, 0.0), BladeParams())
+    >>> check.decide(now=1.0, pose=(5.0, 5.0, 0.0), pose_time=1.0, state=3, state_time=1.0,
+    ...              variance=0.01).on
+    True
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from shapely.geometry import Point
+from shapely.prepared import prep
+
+from .plan import Cutter
+
+RUN = 2   # rosshaun_msgs/ControllerState.RUN
+MOW = 3   # rosshaun_msgs/ControllerState.MOW
+
+
+@dataclass(frozen=True)
+class BladeParams:
+    """cutter_control's parameters. ``from_params(get)`` reads and validates them."""
+
+    max_position_variance: float = 0.04  # ~max_position_variance [m^2]: amcl x-y covariance limit
+    pose_timeout: float = 0.5            # ~pose_timeout [s]: older robot pose -> blade off
+    status_timeout: float = 1.0          # ~status_timeout [s]: older ardu_status -> blade off
+    covariance_timeout: float = 30.0     # ~covariance_timeout [s]: older amcl_pose -> blade off
+    rate: float = 5.0                    # ~rate [Hz]: decisions sent to state_mux (timeout 1.5 s)
+
+    _RANGES = {"max_position_variance": (1e-6, 100.0), "pose_timeout": (0.01, 10.0),
+               "status_timeout": (0.01, 10.0), "covariance_timeout": (0.1, 3600.0), "rate": (1.0, 100.0)}
+
+    @classmethod
+    def from_params(cls, get):
+        values = {}
+        for name, (low, high) in cls._RANGES.items():
+            raw = get("~" + name, getattr(cls, name))
+            try:
+                value = float(raw)
+            except (TypeError, ValueError) as e:
+                raise ValueError(f"~{name}: expected a number, got {raw!r}") from e
+            if not low <= value <= high:
+                raise ValueError(f"~{name}: must be in [{low}, {high}], got {value}")
+            values[name] = value
+        return cls(**values)
+
+
+@dataclass(frozen=True)
+class Decision:
+    on: bool
+    reason: str
+
+
+def position_variance(covariance):
+    """Largest eigenvalue of the x-y block of a row-major 6x6 pose covariance."""
+    c = np.asarray(covariance, dtype=float).reshape(6, 6)[:2, :2]
+    return float(np.linalg.eigvalsh(0.5 * (c + c.T)).max())
+
+
+def disc_centre(pose, cutter: Cutter):
+    """The blade disc's centre in the map frame for base_link pose (x, y, yaw)."""
+    x, y, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    return x + c * cutter.x - s * cutter.y, y + s * cutter.x + c * cutter.y
+
+
+class BladeInterlock:
+    def __init__(self, cut_area, cutter: Cutter, params: BladeParams):
+        self._cut = cut_area
+        self._cut_prepared = prep(cut_area)
+        self._outline = cut_area.boundary
+        self._cutter = cutter
+        self._params = params
+
+    def disc_inside(self, pose) -> bool:
+        centre = Point(disc_centre(pose, self._cutter))
+        return self._cut_prepared.contains(centre) and self._outline.distance(centre) >= self._cutter.radius
+
+    def decide(self, now, pose, pose_time, state, state_time, variance, variance_time=None) -> Decision:
+        p = self._params
+        if state is None or now - state_time > p.status_timeout:
+            return Decision(False, "no fresh ardu_status")
+        if state not in (RUN, MOW):
+            return Decision(False, f"controller state {state} is neither RUN nor MOW")
+        if pose is None or now - pose_time > p.pose_timeout:
+            return Decision(False, "no fresh robot pose")
+        if variance is None or (variance_time is not None and now - variance_time > p.covariance_timeout):
+            return Decision(False, "no localization covariance")
+        if not variance < p.max_position_variance:
+            return Decision(False, f"localization too uncertain ({variance:.3f} m^2)")
+        if not self.disc_inside(pose):
+            return Decision(False, "cutter disc not inside the cut area")
+        return Decision(True, "inside the cut area")

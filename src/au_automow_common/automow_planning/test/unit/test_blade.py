@@ -1,0 +1,60 @@
+"""The blade interlock: on only with the whole disc inside the cut area, in RUN/MOW, localized."""
+import math
+
+import pytest
+from shapely.geometry import Polygon
+
+from automow_planning.blade import MOW, RUN, BladeInterlock, BladeParams, disc_centre, position_variance
+from automow_planning.plan import Cutter
+
+CUTTER = Cutter(0.30, 0.12, 0.0)
+CUT_AREA = Polygon([(0, 0), (10, 0), (10, 6), (0, 6)], [[(4, 2), (6, 2), (6, 4), (4, 4)]])
+PARAMS = BladeParams()
+
+
+def _decide(pose, state=MOW, variance=0.01, now=10.0, pose_time=10.0, state_time=10.0):
+    return BladeInterlock(CUT_AREA, CUTTER, PARAMS).decide(now, pose, pose_time, state, state_time, variance)
+
+
+def test_on_well_inside():
+    assert _decide((2.0, 1.0, 0.0)).on
+    assert _decide((2.0, 1.0, 0.0), state=RUN).on
+
+
+@pytest.mark.parametrize("pose", [
+    (10.0 - 0.12 - 0.14, 3.0, 0.0),       # disc centre 0.14 from the edge: rim outside
+    (10.0 - 0.12 - 0.16, 3.0, math.pi),   # same place facing away: disc is 0.24 further in
+    (3.75, 3.0, 0.0),                     # disc rim over the hole (no-go island)
+])
+def test_disc_edge_is_checked_not_its_centre(pose):
+    expected_on = pose[2] == math.pi
+    assert _decide(pose).on == expected_on
+
+
+@pytest.mark.parametrize("state", [0, 1, 4, 5, 6])
+def test_off_in_other_controller_states(state):
+    decision = _decide((2.0, 1.0, 0.0), state=state)
+    assert not decision.on and str(state) in decision.reason
+
+
+def test_off_when_uncertain_or_stale():
+    assert not _decide((2.0, 1.0, 0.0), variance=PARAMS.max_position_variance).on
+    assert not _decide((2.0, 1.0, 0.0), variance=None).on
+    assert not _decide((2.0, 1.0, 0.0), pose_time=10.0 - 2 * PARAMS.pose_timeout).on
+    assert not _decide((2.0, 1.0, 0.0), state_time=10.0 - 2 * PARAMS.status_timeout).on
+    assert not _decide(None).on
+
+
+def test_position_variance_is_largest_xy_eigenvalue():
+    cov = [0.0] * 36
+    cov[0], cov[1], cov[6], cov[7], cov[35] = 0.02, 0.01, 0.01, 0.02, 9.0
+    assert position_variance(cov) == pytest.approx(0.03)
+
+
+def test_disc_centre_rotates_with_heading():
+    assert disc_centre((1.0, 1.0, math.pi / 2), CUTTER) == pytest.approx((1.0, 1.12))
+
+
+def test_params_named():
+    with pytest.raises(ValueError, match="~rate"):
+        BladeParams.from_params(lambda n, d: 0.1 if n == "~rate" else d)
