@@ -30,25 +30,33 @@ from .geometry import ZoneError, clean_polygon, grow, shrink, union
 Point = Tuple[float, float]
 
 
+# The zone parameters live in one shared namespace, so field_publisher, path_planner,
+# cutter_control and cutting_coverage compute the very same zones.
+PARAM_NS = "field/"
+DEFAULT_MAP = "~/.ros/rosshaun/garden"
+
+
 @dataclass(frozen=True)
 class ZoneParams:
-    """field_publisher's offsets. ``from_params(get)`` reads and validates them."""
+    """The zone offsets, parameters ``field/safety_offset`` and ``field/cut_offset``.
+    ``from_params(get)`` reads and validates them."""
 
-    safety_offset: float = 0.30   # ~safety_offset [m]: boundary to safety zone (robot centre)
-    cut_offset: float = 0.27      # ~cut_offset [m]: boundary to cut area (whole blade disc)
+    safety_offset: float = 0.30   # field/safety_offset [m]: boundary to safety zone (robot centre)
+    cut_offset: float = 0.27      # field/cut_offset [m]: boundary to cut area (whole blade disc)
 
     @classmethod
-    def from_params(cls, get):
+    def from_params(cls, get, prefix=PARAM_NS):
         values = {}
         for name, default in (("safety_offset", cls.safety_offset), ("cut_offset", cls.cut_offset)):
-            value = get("~" + name, default)
+            name = prefix + name
+            value = get(name, default)
             try:
                 value = float(value)
             except (TypeError, ValueError) as e:
-                raise ValueError(f"~{name}: expected a number in metres, got {value!r}") from e
+                raise ValueError(f"{name}: expected a number in metres, got {value!r}") from e
             if not 0.0 <= value < 50.0:
-                raise ValueError(f"~{name}: must be in [0, 50) m, got {value}")
-            values[name] = value
+                raise ValueError(f"{name}: must be in [0, 50) m, got {value}")
+            values[name[len(prefix):]] = value
         return cls(**values)
 
 
@@ -142,6 +150,22 @@ def perimeter_path_for_map(map_yaml_or_basename):
     if base.endswith(".yaml"):
         base = base[: -len(".yaml")]
     return base + "_perimeter.yaml"
+
+
+def map_basename_from_params(get, prefix=PARAM_NS):
+    """``field/map``: the map's basename (``garden`` for garden.yaml / garden.pgm), ``~`` expanded."""
+    value = str(get(prefix + "map", DEFAULT_MAP))
+    if value.endswith(".yaml"):
+        value = value[: -len(".yaml")]
+    return os.path.expanduser(value)
+
+
+def perimeter_file_from_params(get, prefix=PARAM_NS):
+    """``field/perimeter_file`` if set, else the perimeter file next to ``field/map``."""
+    explicit = get(prefix + "perimeter_file", "")
+    if explicit:
+        return os.path.expanduser(str(explicit))
+    return perimeter_path_for_map(map_basename_from_params(get, prefix))
 
 
 def compute_zones(perimeter: Perimeter, params: ZoneParams = ZoneParams(), warn=None) -> Zones:

@@ -7,7 +7,7 @@ from shapely.geometry import Point, Polygon
 
 from automow_maps.geometry import ZoneError, clean_polygon, shrink
 from automow_maps.zones import (Perimeter, ZoneParams, compute_zones, load_perimeter, parse_perimeter,
-                                perimeter_path_for_map, save_perimeter)
+                                perimeter_file_from_params, perimeter_path_for_map, save_perimeter)
 
 CONVEX = [(0.0, 0.0), (8.0, 0.0), (9.0, 5.0), (4.0, 8.0), (-1.0, 5.0)]
 CONCAVE = [(0.0, 0.0), (10.0, 0.0), (10.0, 8.0), (6.0, 8.0), (6.0, 3.0), (4.0, 3.0), (4.0, 8.0), (0.0, 8.0)]
@@ -105,8 +105,16 @@ def test_offset_larger_than_lawn_is_rejected():
 
 def test_params_validated_by_name():
     assert ZoneParams.from_params(lambda n, d: d) == ZoneParams()
-    with pytest.raises(ValueError, match="~cut_offset"):
-        ZoneParams.from_params(lambda n, d: -1.0 if n == "~cut_offset" else d)
+    with pytest.raises(ValueError, match="field/cut_offset"):
+        ZoneParams.from_params(lambda n, d: -1.0 if n == "field/cut_offset" else d)
+    got = ZoneParams.from_params(lambda n, d: {"field/safety_offset": 0.5}.get(n, d))
+    assert got == ZoneParams(safety_offset=0.5)
+
+
+def test_perimeter_file_follows_the_map():
+    assert perimeter_file_from_params(lambda n, d: {"field/map": "/m/garden.yaml"}.get(n, d)) == \
+        "/m/garden_perimeter.yaml"
+    assert perimeter_file_from_params(lambda n, d: {"field/perimeter_file": "/p.yaml"}.get(n, d)) == "/p.yaml"
 
 
 def test_perimeter_round_trip_is_atomic(tmp_path):

@@ -1,0 +1,79 @@
+"""``field_mapper``'s core (no ROS): corners recorded one button press at a time.
+
+The first polygon is the main lawn; ``start_polygon("no_go")`` or ``start_polygon("lawn")``
+begins the next one (a flower bed, a pond, a second lawn zone)::
+
+    >>> rec = Recorder(min_corner_distance=0.1)
+    >>> for x, y in [(0, 0), (5, 0), (5, 0.05), (5, 4), (0, 4)]:
+    ...     _ = rec.add_corner(x, y)
+    >>> [len(p.corners) for p in rec.polygons]
+    [4]
+"""
+from dataclasses import dataclass, field
+from typing import List, Tuple
+
+from .geometry import ZoneError, clean_polygon
+from .zones import Perimeter
+
+KINDS = ("lawn", "no_go")
+
+
+@dataclass
+class RecordedPolygon:
+    kind: str
+    corners: List[Tuple[float, float]] = field(default_factory=list)
+
+
+class Recorder:
+    def __init__(self, min_corner_distance=0.1, frame_id="map"):
+        self.min_corner_distance = float(min_corner_distance)
+        self.frame_id = frame_id
+        self.polygons = [RecordedPolygon("lawn")]
+
+    @property
+    def current(self) -> RecordedPolygon:
+        return self.polygons[-1]
+
+    def add_corner(self, x, y) -> bool:
+        """Store (x, y) as the current polygon's next corner; False (ignored) if it is within
+        ``min_corner_distance`` of the previous one (a double press)."""
+        corners = self.current.corners
+        if corners:
+            px, py = corners[-1]
+            if ((x - px) ** 2 + (y - py) ** 2) ** 0.5 < self.min_corner_distance:
+                return False
+        corners.append((float(x), float(y)))
+        return True
+
+    def start_polygon(self, kind):
+        if kind not in KINDS:
+            raise ZoneError(f"polygon kind must be one of {', '.join(KINDS)}, got {kind!r}")
+        if not self.current.corners:
+            self.current.kind = kind  # nothing recorded yet: just change what it is
+        else:
+            self.polygons.append(RecordedPolygon(kind))
+
+    def undo(self) -> bool:
+        """Drop the last corner (of the current polygon); False if there is none."""
+        if self.current.corners:
+            self.current.corners.pop()
+            return True
+        if len(self.polygons) > 1:
+            self.polygons.pop()
+            return self.undo()
+        return False
+
+    def to_perimeter(self) -> Perimeter:
+        """The recording as a Perimeter; empty polygons are left out, any other polygon that is
+        not usable (fewer than 3 corners, no area) raises ZoneError naming it."""
+        lawns, no_go = [], []
+        for poly in self.polygons:
+            if not poly.corners:
+                continue
+            target = lawns if poly.kind == "lawn" else no_go
+            name = f"{'lawns' if poly.kind == 'lawn' else 'no_go'}[{len(target)}]"
+            clean_polygon(poly.corners, name, warn=lambda _msg: None)
+            target.append(list(poly.corners))
+        if not lawns:
+            raise ZoneError("no lawn recorded: press save_pose at three or more corners first")
+        return Perimeter(lawns=lawns, no_go=no_go, frame_id=self.frame_id)
