@@ -2,7 +2,9 @@
 
 The blade may spin only while all of these hold, checked on every tick:
 
-* the whole cutter disc lies inside the cut area (not just its centre, not the boundary);
+* the whole cutter disc lies inside the cut area (not just its centre, not the boundary), now
+  and where the robot's current motion takes it within ``lookahead`` seconds (decisions are
+  sent only every 1 / ``rate`` s, and the relay takes time);
 * the controller reports RUN or MOW on ``ardu_status`` (so BLOCKED after a bumper hit, ERROR
   after an e-stop, IDLE, SLEEP and INIT are never overridden), and that report is fresh;
 * the robot's pose is fresh and localization is confident: the largest eigenvalue of amcl's
@@ -36,8 +38,9 @@ class BladeParams:
     status_timeout: float = 1.0          # ~status_timeout [s]: older ardu_status -> blade off
     covariance_timeout: float = 30.0     # ~covariance_timeout [s]: older amcl_pose -> blade off
     rate: float = 5.0                    # ~rate [Hz]: decisions sent to state_mux (timeout 1.5 s)
+    lookahead: float = 0.3               # ~lookahead [s]: the disc must stay inside this far ahead
 
-    _RANGES = {"max_position_variance": (1e-6, 100.0), "pose_timeout": (0.01, 10.0),
+    _RANGES = {"max_position_variance": (1e-6, 100.0), "pose_timeout": (0.01, 10.0), "lookahead": (0.0, 5.0),
                "status_timeout": (0.01, 10.0), "covariance_timeout": (0.1, 3600.0), "rate": (1.0, 100.0)}
 
     @classmethod
@@ -74,6 +77,29 @@ def disc_centre(pose, cutter: Cutter):
     return x + c * cutter.x - s * cutter.y, y + s * cutter.x + c * cutter.y
 
 
+def predict(pose, velocity, dt):
+    """Pose after ``dt`` s of constant (v, omega) from (x, y, yaw) (exact arc)."""
+    x, y, yaw = pose
+    v, omega = velocity
+    if abs(omega) < 1e-9:
+        return x + v * dt * math.cos(yaw), y + v * dt * math.sin(yaw), yaw
+    yaw1 = yaw + omega * dt
+    radius = v / omega
+    return x + radius * (math.sin(yaw1) - math.sin(yaw)), y - radius * (math.cos(yaw1) - math.cos(yaw)), yaw1
+
+
+def velocity_between(pose0, pose1, dt):
+    """(v, omega) that took base_link from ``pose0`` to ``pose1`` in ``dt`` s (forward = +)."""
+    if dt <= 0.0:
+        return 0.0, 0.0
+    dx, dy = pose1[0] - pose0[0], pose1[1] - pose0[1]
+    dyaw = math.atan2(math.sin(pose1[2] - pose0[2]), math.cos(pose1[2] - pose0[2]))
+    chord = dx * math.cos(pose0[2] + dyaw / 2) + dy * math.sin(pose0[2] + dyaw / 2)
+    half = dyaw / 2
+    arc = chord * half / math.sin(half) if abs(half) > 1e-9 else chord
+    return arc / dt, dyaw / dt
+
+
 class BladeInterlock:
     def __init__(self, cut_area, cutter: Cutter, params: BladeParams):
         self._cut = cut_area
@@ -86,7 +112,9 @@ class BladeInterlock:
         centre = Point(disc_centre(pose, self._cutter))
         return self._cut_prepared.contains(centre) and self._outline.distance(centre) >= self._cutter.radius
 
-    def decide(self, now, pose, pose_time, state, state_time, variance, variance_time=None) -> Decision:
+    def decide(self, now, pose, pose_time, state, state_time, variance, variance_time=None,
+               velocity=None) -> Decision:
+        """``velocity``: (v, omega) of base_link [m/s, rad/s], if known, for the look-ahead."""
         p = self._params
         if state is None or now - state_time > p.status_timeout:
             return Decision(False, "no fresh ardu_status")
@@ -100,4 +128,8 @@ class BladeInterlock:
             return Decision(False, f"localization too uncertain ({variance:.3f} m^2)")
         if not self.disc_inside(pose):
             return Decision(False, "cutter disc not inside the cut area")
+        if velocity is not None and p.lookahead > 0.0:
+            ahead = predict(pose, velocity, p.lookahead)
+            if not self.disc_inside(ahead):
+                return Decision(False, "cutter disc about to leave the cut area")
         return Decision(True, "inside the cut area")

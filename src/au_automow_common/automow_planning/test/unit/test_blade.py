@@ -4,7 +4,8 @@ import math
 import pytest
 from shapely.geometry import Polygon
 
-from automow_planning.blade import MOW, RUN, BladeInterlock, BladeParams, disc_centre, position_variance
+from automow_planning.blade import (MOW, RUN, BladeInterlock, BladeParams, disc_centre, position_variance, predict,
+                                   velocity_between)
 from automow_planning.plan import Cutter
 
 CUTTER = Cutter(0.30, 0.12, 0.0)
@@ -58,3 +59,19 @@ def test_disc_centre_rotates_with_heading():
 def test_params_named():
     with pytest.raises(ValueError, match="~rate"):
         BladeParams.from_params(lambda n, d: 0.1 if n == "~rate" else d)
+
+
+def test_look_ahead_switches_off_before_the_edge():
+    interlock = BladeInterlock(CUT_AREA, CUTTER, PARAMS)
+    pose = (10.0 - 0.12 - 0.15 - 0.05, 1.0, 0.0)  # disc rim 5 cm from the edge
+    assert interlock.decide(10.0, pose, 10.0, MOW, 10.0, 0.01, velocity=(0.0, 0.0)).on
+    leaving = interlock.decide(10.0, pose, 10.0, MOW, 10.0, 0.01, velocity=(0.3, 0.0))
+    assert not leaving.on and "about to leave" in leaving.reason
+    assert interlock.decide(10.0, pose, 10.0, MOW, 10.0, 0.01, velocity=(-0.3, 0.0)).on
+
+
+def test_predict_and_velocity_are_inverse():
+    pose = (1.0, 2.0, 0.3)
+    for velocity in [(0.3, 0.0), (0.2, 0.8), (0.0, -1.0)]:
+        ahead = predict(pose, velocity, 0.5)
+        assert velocity_between(pose, ahead, 0.5) == pytest.approx(velocity, abs=1e-6)
