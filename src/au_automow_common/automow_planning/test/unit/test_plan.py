@@ -109,7 +109,7 @@ def test_decompose_splits_around_an_island():
 
 
 def test_router_goes_around_a_wall():
-    area = Polygon([(0, 0), (10, 0), (10, 10), (0, 10)], [[(4, -0.0 + 1), (6, 1), (6, 10 - 0.5), (4, 9.5)]])
+    area = Polygon([(0, 0), (10, 0), (10, 10), (0, 10)], [[(4, 1), (6, 1), (6, 9.5), (4, 9.5)]])  # a wall
     router = TransitRouter(area, 0.1)
     route = router.route((2, 5), (8, 5))
     line = LineString(route)
