@@ -22,11 +22,12 @@ the blade while on), rate_m2_per_h (cut area cut per hour of run), rate_fraction
 the cap was reached first), blade_on_outside_cut_area (physics steps, all runs),
 boundary_crossings (base_link leaving the boundary, all runs).
 
-    ./rosshaun bench coverage [--seeds 0 1 2] [--random-cap-s 28800] [--world garden_default]
+    ./rosshaun bench coverage [--seeds 0 1 2] [--random-cap-s 28800] [--world garden_default] [--jobs 3]
 """
 import argparse
 import json
 import math
+import multiprocessing
 import sys
 import time
 from types import SimpleNamespace
@@ -38,7 +39,8 @@ from shapely.prepared import prep
 from automow_maps.geometry import contains_points, union
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_planning.blade import BladeInterlock, BladeParams, disc_centre
-from automow_planning.plan import Cutter, PlannerParams, plan_mow
+from automow_planning.plan import Cutter, PlannerParams, obstacles_from_map, plan_mow, reachable_area
+from rosshaun_description.dimensions import load_dimensions
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 from rosshaun_sim.simulation import SimConfig, Simulation
 from rosshaun_sim.world import Pose2D, load_world
@@ -170,16 +172,26 @@ class Covered:
 
 def follow(sim, waypoints, max_time):
     """Drive base_link through the waypoints: turn in place towards the next one when far off
-    its bearing, else steer proportionally; slow down only where the path turns."""
+    its bearing, else steer proportionally; slow down only where the path turns. A waypoint not
+    reached within 30 s + 10 s/m (path_planner's default goal timeout) is given up; returns how
+    many were."""
     dims = sim.dims
+    given_up = 0
     for i, wp in enumerate(waypoints):
+        p = sim.robot.pose
+        deadline = min(max_time, sim.time + 30.0 + 10.0 * math.hypot(wp.x - p.x, wp.y - p.y))
         nxt = waypoints[i + 1] if i + 1 < len(waypoints) else None
         corner = True
         if nxt is not None:
             out = math.atan2(nxt.y - wp.y, nxt.x - wp.x)
             corner = abs(angle_diff(out, wp.yaw)) > 0.35
         reach = 0.02 if corner else 0.06
-        while sim.time < max_time:
+        while True:
+            if sim.time >= deadline:
+                given_up += 1
+                log(f"follower: waypoint {i} ({wp.x:.2f}, {wp.y:.2f}) not reached, robot at "
+                    f"({sim.robot.pose.x:.2f}, {sim.robot.pose.y:.2f}); given up")
+                break
             p = sim.robot.pose
             dx, dy = wp.x - p.x, wp.y - p.y
             dist = math.hypot(dx, dy)
@@ -199,6 +211,7 @@ def follow(sim, waypoints, max_time):
             sim.step()
     sim.set_wheel_speeds(0.0, 0.0)
     sim.step()
+    return given_up
 
 
 def planned_run(world, seed, zones, plan, cutter):
@@ -207,15 +220,14 @@ def planned_run(world, seed, zones, plan, cutter):
     sim.add_step_hook(Blade(zones, cutter))
     sim.add_step_hook(audit)
     covered = Covered(sim, zones.cut_area)
-    start = plan.waypoints[0]
-    follow(sim, plan.waypoints, max_time=4 * 3600.0)
+    given_up = follow(sim, plan.waypoints, max_time=4 * 3600.0)
     area = covered.area()
     swept = audit.blade_travel * cutter.diameter
     return {
         "covered": covered.fraction(), "run_time": sim.time, "path_length": audit.path_length,
         "overlap": 1.0 - area / swept if swept > 0 else 0.0, "rate": area / sim.time * 3600.0,
         "blade_outside": audit.blade_outside, "crossings": audit.crossings,
-        "start": (start.x, start.y),
+        "given_up": given_up,
     }
 
 
@@ -320,21 +332,12 @@ class _KinematicView:
         return self._disc
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--world", default="garden_default")
-    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
-    parser.add_argument("--random-cap-s", type=float, default=8 * 3600.0)
-    parser.add_argument("--skip-random", action="store_true")
-    args = parser.parse_args()
-
-    world = load_world(args.world)
-    probe = Simulation(world, config=SimConfig(physics_dt=PHYSICS_DT), seed=0)
-    dims = probe.dims
+def setup(world_name):
+    """World, cutter, zones and the plan (deterministic: every worker computes the same)."""
+    world = load_world(world_name)
+    dims = load_dimensions()
     cutter = Cutter.from_dimensions(dims)
     zones = zones_of(world)
-    from automow_planning.plan import obstacles_from_map
-
     obstacles = obstacles_from_map(static_map(world, dims))
     start = world.start_pose
     t0 = time.time()
@@ -342,25 +345,43 @@ def main():
                     start=disc_centre((start.x, start.y, start.yaw), cutter))
     log(f"plan: {len(plan.waypoints)} waypoints, {plan.n_lanes} lanes, {plan.n_cells} cells, angle "
         f"{math.degrees(plan.lane_angle):.0f} deg, disc path {plan.length:.1f} m, planned in {time.time() - t0:.1f} s; "
-        f"cut area {zones.cut_area.area:.1f} m^2")
+        f"cut area {zones.cut_area.area:.1f} m^2, reachable {reachable_area(plan.domain, cutter).area:.1f} m^2")
+    return world, dims, cutter, zones, plan
 
-    runs = []
-    for seed in args.seeds:
-        t0 = time.time()
+
+def run_job(kind, seed, world_name, random_cap_s):
+    world, dims, cutter, zones, plan = setup(world_name)
+    t0 = time.time()
+    if kind == "planned":
         r = planned_run(world, seed, zones, plan, cutter)
         log(f"planned seed {seed}: covered {r['covered']:.4f}, {r['run_time']:.0f} s, {r['path_length']:.0f} m, "
             f"overlap {r['overlap']:.3f}, rate {r['rate']:.0f} m^2/h, blade outside {r['blade_outside']}, "
-            f"crossings {r['crossings']} ({time.time() - t0:.0f} s wall)")
-        runs.append(r)
-    bounces = []
+            f"crossings {r['crossings']}, waypoints given up {r['given_up']} ({time.time() - t0:.0f} s wall)")
+        return r
+    b = random_bounce(world, seed, zones, cutter, random_cap_s, dims)
+    log(f"random seed {seed}: t95 {b['t95']}, t99 {b['t99']}, covered {b['covered']:.4f} after "
+        f"{b['time']:.0f} s, blade outside {b['blade_outside']}, crossings {b['crossings']} "
+        f"({time.time() - t0:.0f} s wall)")
+    return b
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--world", default="garden_default")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2])
+    parser.add_argument("--random-cap-s", type=float, default=8 * 3600.0)
+    parser.add_argument("--skip-random", action="store_true")
+    parser.add_argument("--jobs", type=int, default=3, help="runs in parallel processes")
+    args = parser.parse_args()
+
+    jobs = [("planned", seed) for seed in args.seeds]
     if not args.skip_random:
-        for seed in args.seeds:
-            t0 = time.time()
-            b = random_bounce(world, seed, zones, cutter, args.random_cap_s, dims)
-            log(f"random seed {seed}: t95 {b['t95']}, t99 {b['t99']}, covered {b['covered']:.4f} after "
-                f"{b['time']:.0f} s, blade outside {b['blade_outside']}, crossings {b['crossings']} "
-                f"({time.time() - t0:.0f} s wall)")
-            bounces.append(b)
+        jobs += [("random", seed) for seed in args.seeds]
+    with multiprocessing.Pool(max(1, min(args.jobs, len(jobs)))) as pool:
+        results = pool.starmap(run_job, [(kind, seed, args.world, args.random_cap_s) for kind, seed in jobs])
+    runs = [r for (kind, _), r in zip(jobs, results) if kind == "planned"]
+    bounces = [r for (kind, _), r in zip(jobs, results) if kind == "random"]
+    cutter = Cutter.from_dimensions(load_dimensions())
 
     def mean(key, rows):
         values = [row[key] for row in rows]
