@@ -5,3 +5,4 @@
 map: ~/.ros/rosshaun/garden       # map basename; the perimeter file is <map>_perimeter.yaml
 safety_offset: 0.30               # boundary -> safety zone (robot reference point) [m]
 cut_offset: 0.27                  # boundary -> cut area (whole blade disc) [m]
+no_go_margin: 0.25                # added to both offsets around no-go areas (robot body) [m]

@@ -6,9 +6,14 @@ stood on, about 1 m inside the real lawn edge) and no-go islands (flower beds, a
 
 * **boundary** - the union of the lawns minus the no-go areas: the recorded outline itself;
 * **safety zone** - the boundary shrunk by ``safety_offset`` and with every no-go area grown by
-  it: where the robot's reference point (base_link) may go;
-* **cut area** - the boundary shrunk by ``cut_offset``, no-go areas grown by it: where the
-  blade disc may spin (the whole disc, not only its centre).
+  ``safety_offset + no_go_margin``: where the robot's reference point (base_link) may go;
+* **cut area** - the boundary shrunk by ``cut_offset``, no-go areas grown by
+  ``cut_offset + no_go_margin``: where the blade disc may spin (the whole disc, not only its
+  centre).
+
+The recorded outline already lies about 1 m inside the real lawn edge (the thesis drives it that
+way), a no-go outline is the bed or pond itself: ``no_go_margin`` keeps the robot's body, which
+reaches ~0.47 m from base_link when it turns, off its edge (and its border stones).
 
 The perimeter YAML (written by field_mapper, read by field_publisher)::
 
@@ -43,11 +48,13 @@ class ZoneParams:
 
     safety_offset: float = 0.30   # field/safety_offset [m]: boundary to safety zone (robot centre)
     cut_offset: float = 0.27      # field/cut_offset [m]: boundary to cut area (whole blade disc)
+    no_go_margin: float = 0.25    # field/no_go_margin [m]: added to both around no-go areas
 
     @classmethod
     def from_params(cls, get, prefix=PARAM_NS):
         values = {}
-        for name, default in (("safety_offset", cls.safety_offset), ("cut_offset", cls.cut_offset)):
+        for name, default in (("safety_offset", cls.safety_offset), ("cut_offset", cls.cut_offset),
+                              ("no_go_margin", cls.no_go_margin)):
             name = prefix + name
             value = get(name, default)
             try:
@@ -181,7 +188,7 @@ def compute_zones(perimeter: Perimeter, params: ZoneParams = ZoneParams(), warn=
     for name, offset in (("safety", params.safety_offset), ("cut_area", params.cut_offset)):
         inner = shrink(lawns, offset)
         if not no_go.is_empty:
-            inner = union([inner.difference(grow(no_go, offset))])
+            inner = union([inner.difference(grow(no_go, offset + params.no_go_margin))])
         if inner.is_empty:
             raise ZoneError(f"{name}: nothing left of the lawn {offset:.2f} m inside the boundary "
                             f"(lawn too small or offset too large)")

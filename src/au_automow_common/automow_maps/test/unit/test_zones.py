@@ -59,7 +59,7 @@ def test_shrink_keeps_margin_everywhere(name, clockwise, margin):
 
 @pytest.mark.parametrize("name", sorted(SHAPES))
 def test_recording_direction_does_not_change_zones(name):
-    params = ZoneParams(safety_offset=0.4, cut_offset=0.2)
+    params = ZoneParams(safety_offset=0.4, cut_offset=0.2, no_go_margin=0.1)
     ccw = compute_zones(Perimeter(lawns=[SHAPES[name]]), params)
     cw = compute_zones(Perimeter(lawns=[SHAPES[name][::-1]]), params)
     for a, b in ((ccw.safety, cw.safety), (ccw.cut_area, cw.cut_area), (ccw.boundary, cw.boundary)):
@@ -68,17 +68,17 @@ def test_recording_direction_does_not_change_zones(name):
 
 def test_zones_keep_offsets_from_no_go_island():
     island = [(4.0, 2.0), (6.0, 2.0), (5.0, 4.5)]
-    zones = compute_zones(Perimeter(lawns=[CONVEX], no_go=[island[::-1]]), ZoneParams(0.5, 0.25))
+    zones = compute_zones(Perimeter(lawns=[CONVEX], no_go=[island[::-1]]), ZoneParams(0.5, 0.25, 0.2))
     island_poly = Polygon(island)
     assert zones.boundary.intersection(island_poly).area < 1e-9
-    assert zones.safety.distance(island_poly) == pytest.approx(0.5, abs=2e-3)
-    assert zones.cut_area.distance(island_poly) == pytest.approx(0.25, abs=2e-3)
+    assert zones.safety.distance(island_poly) == pytest.approx(0.7, abs=2e-3)
+    assert zones.cut_area.distance(island_poly) == pytest.approx(0.45, abs=2e-3)
     assert zones.safety.within(zones.cut_area.buffer(1e-6))
 
 
 def test_second_lawn_zone_is_added():
     second = [(20.0, 0.0), (24.0, 0.0), (24.0, 3.0), (20.0, 3.0)]
-    zones = compute_zones(Perimeter(lawns=[CONVEX, second]), ZoneParams(0.3, 0.3))
+    zones = compute_zones(Perimeter(lawns=[CONVEX, second]), ZoneParams(0.3, 0.3, 0.0))
     assert zones.safety.geom_type == "MultiPolygon"
     assert zones.safety.contains(Point(22.0, 1.5))
 
