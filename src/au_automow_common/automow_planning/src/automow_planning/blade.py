@@ -25,6 +25,7 @@ from shapely.prepared import prep
 
 from .plan import Cutter
 
+LOOKAHEAD_SAMPLES = 3  # points checked along the predicted arc (a turn can swing out and back)
 RUN = 2   # rosshaun_msgs/ControllerState.RUN
 MOW = 3   # rosshaun_msgs/ControllerState.MOW
 
@@ -129,7 +130,7 @@ class BladeInterlock:
         if not self.disc_inside(pose):
             return Decision(False, "cutter disc not inside the cut area")
         if velocity is not None and p.lookahead > 0.0:
-            ahead = predict(pose, velocity, p.lookahead)
-            if not self.disc_inside(ahead):
-                return Decision(False, "cutter disc about to leave the cut area")
+            for k in range(1, LOOKAHEAD_SAMPLES + 1):
+                if not self.disc_inside(predict(pose, velocity, p.lookahead * k / LOOKAHEAD_SAMPLES)):
+                    return Decision(False, "cutter disc about to leave the cut area")
         return Decision(True, "inside the cut area")

@@ -54,11 +54,12 @@ class PlannerParams:
     turn_cost_m: float = 2.0          # ~turn_cost_m [m]: a turn costs as much as this much driving
     transit_resolution: float = 0.10  # ~transit_resolution [m]: grid of the transit router
     simplify_tolerance: float = 0.01  # ~simplify_tolerance [m]: lap rings thinned to this
+    tracking_margin: float = 0.02     # ~tracking_margin [m]: disc kept this far inside the cut area
 
     _RANGES = {
         "overlap": (0.0, 1.0), "perimeter_laps": (0, 20), "obstacle_clearance": (0.0, 5.0),
         "occupied_threshold": (1, 100), "angle_step_deg": (0.5, 90.0), "turn_cost_m": (0.0, 100.0),
-        "transit_resolution": (0.01, 1.0), "simplify_tolerance": (0.0, 0.5),
+        "transit_resolution": (0.01, 1.0), "simplify_tolerance": (0.0, 0.5), "tracking_margin": (0.0, 0.5),
     }
 
     @classmethod
@@ -145,10 +146,11 @@ def obstacles_from_map(grid, threshold=65):
     return union(boxes)
 
 
-def mow_domain(safety, cut_area, cutter: Cutter, obstacles=None, obstacle_clearance=0.0):
-    """Where the disc centre may go so that the disc lies in ``cut_area``, base_link in
+def mow_domain(safety, cut_area, cutter: Cutter, obstacles=None, obstacle_clearance=0.0, tracking_margin=0.0):
+    """Where the disc centre may go so that the disc lies ``tracking_margin`` inside
+    ``cut_area`` (so small path-following errors do not trip the blade interlock), base_link in
     ``safety`` and base_link ``obstacle_clearance`` away from ``obstacles``, for any heading."""
-    domain = shrink(cut_area, cutter.radius + EDGE_EPS)
+    domain = shrink(cut_area, cutter.radius + tracking_margin + EDGE_EPS)
     domain = domain.intersection(shrink(safety, cutter.offset + EDGE_EPS))
     if obstacles is not None and not obstacles.is_empty:
         domain = domain.difference(grow(obstacles, obstacle_clearance + cutter.offset + EDGE_EPS))
@@ -424,7 +426,8 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     spacing = cutter.diameter - params.overlap
     if spacing <= 0.0:
         raise PlanError(f"~overlap ({params.overlap} m) must be below the cutter diameter ({cutter.diameter} m)")
-    domain = mow_domain(zones_safety, zones_cut, cutter, obstacles, params.obstacle_clearance)
+    domain = mow_domain(zones_safety, zones_cut, cutter, obstacles, params.obstacle_clearance,
+                        params.tracking_margin)
     router = TransitRouter(domain, params.transit_resolution)
     rings, lane_area = perimeter_laps(domain, spacing, params.perimeter_laps, params.simplify_tolerance)
     angle = choose_angle(lane_area, spacing, params.angle_step_deg, params.turn_cost_m) if not lane_area.is_empty else 0.0
