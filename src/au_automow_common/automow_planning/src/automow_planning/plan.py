@@ -397,16 +397,21 @@ class TransitRouter:
 # --- putting it together ---------------------------------------------------------------------
 
 def _to_waypoints(points, kinds, cutter: Cutter):
-    """base_link waypoints for the disc path ``points``: at each point the robot faces along the
-    segment it arrives by (the first along the first segment), base = disc - R(yaw) * offset."""
+    """base_link waypoints for the disc path ``points``: at each point the robot faces along one
+    of its two segments - a lane if either is one, else the longer - and base = disc - R(yaw) *
+    offset, so each lane starts and ends with the disc on its line. The domain was shrunk by
+    the offset, so every such base lies in the safety zone."""
     wps = []
+    n = len(points)
     for i, (x, y) in enumerate(points):
-        if i == 0 and len(points) > 1:
-            dx, dy = points[1][0] - x, points[1][1] - y
-        elif i > 0:
-            dx, dy = x - points[i - 1][0], y - points[i - 1][1]
-        else:
-            dx, dy = 1.0, 0.0
+        candidates = []  # (is a lane, length, direction); kinds[k] is the segment into point k
+        if i > 0:
+            d = (x - points[i - 1][0], y - points[i - 1][1])
+            candidates.append((kinds[i] == "lane", math.hypot(*d), d))
+        if i + 1 < n:
+            d = (points[i + 1][0] - x, points[i + 1][1] - y)
+            candidates.append((kinds[i + 1] == "lane", math.hypot(*d), d))
+        dx, dy = max(candidates, key=lambda c: c[:2])[2] if candidates else (1.0, 0.0)
         yaw = math.atan2(dy, dx)
         c, s = math.cos(yaw), math.sin(yaw)
         wps.append(Waypoint(x - (c * cutter.x - s * cutter.y), y - (s * cutter.x + c * cutter.y), yaw, kinds[i]))

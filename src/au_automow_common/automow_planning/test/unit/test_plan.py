@@ -126,3 +126,18 @@ def test_overlap_too_large_is_rejected():
 def test_params_named_in_errors():
     with pytest.raises(ValueError, match="~perimeter_laps"):
         PlannerParams.from_params(lambda n, d: -1 if n == "~perimeter_laps" else d)
+
+
+def test_each_lane_is_driven_with_the_disc_on_its_line(scene):
+    _, _, _, plan = scene
+    wps = plan.waypoints
+    for i in range(1, len(wps)):
+        if wps[i].kind != "lane":
+            continue
+        a, b = plan.disc_path[i - 1], plan.disc_path[i]
+        heading = math.atan2(b[1] - a[1], b[0] - a[0])
+        for wp, disc in ((wps[i - 1], a), (wps[i], b)):
+            assert math.isclose(math.cos(wp.yaw - heading), 1.0, abs_tol=1e-9)
+            x = wp.x + math.cos(wp.yaw) * CUTTER.x - math.sin(wp.yaw) * CUTTER.y
+            y = wp.y + math.sin(wp.yaw) * CUTTER.x + math.cos(wp.yaw) * CUTTER.y
+            assert (x, y) == pytest.approx(disc, abs=1e-9)
