@@ -19,6 +19,6 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <test_depend>rostest</test_depend>
-  <test_depend>roslaunch</test_depend>
+  <build_depend>roslaunch</build_depend>
   <test_depend>python3-pytest</test_depend>
 </package>
