@@ -1,0 +1,157 @@
+"""Scan matching against one particle's map, and the improved proposal (Grisetti et al. 2007).
+
+The map around the scan is turned into a likelihood field: the distance from every cell to the
+nearest occupied cell (a Euclidean distance transform), interpolated bilinearly, clipped at the
+search kernel's radius ``(kernelSize + 0.5) * delta``. For beam endpoints at distances d:
+
+* score (gmapping's): sum of exp(-d^2 / sigma) over endpoints with d inside the kernel;
+* log-likelihood: sum of -min(d, kernel)^2 / lsigma, the objective the hill climber maximises
+  (it is continuous, so the step-halving search does not stall on the score's plateaus).
+"""
+import numpy as np
+from scipy.ndimage import distance_transform_edt
+
+from .geometry import compose, relative, transform_points, wrap
+
+# Hill-climbing moves: +-x, +-y (map frame), +-yaw, scaled by (lstep, lstep, astep).
+_MOVES = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=float)
+_MAX_CLIMB_STEPS = 80  # bound on hill-climbing evaluations per particle
+
+
+class LikelihoodField:
+    _PAD = 2  # cells of clip distance around the window, so lookups need no bounds test
+
+    def __init__(self, window, resolution, occ_thresh, kernel_size):
+        self.resolution = resolution
+        self.radius = (kernel_size + 0.5) * resolution
+        occupied = window.occupied(occ_thresh)
+        self.has_obstacles = bool(occupied.any())
+        pad = self._PAD
+        dist = np.full((window.shape[0] + 2 * pad, window.shape[1] + 2 * pad), self.radius)
+        if self.has_obstacles:
+            inner = distance_transform_edt(~occupied) * resolution
+            dist[pad:-pad, pad:-pad] = np.minimum(inner, self.radius)
+        self.flat = dist.ravel()
+        self.rows, self.cols = dist.shape
+        # grid coordinate of a point: position / resolution - offset, cell centres at integers
+        self.col_offset = window.col0 - pad + 0.5
+        self.row_offset = window.row0 - pad + 0.5
+
+    def distances_at(self, xs, ys):
+        """Clipped distance to the nearest occupied cell at map-frame points, interpolated
+        bilinearly between cell centres; points outside the window get the clip distance."""
+        inv = 1.0 / self.resolution
+        gx = np.clip(xs * inv - self.col_offset, 0.0, self.cols - 1.001)
+        gy = np.clip(ys * inv - self.row_offset, 0.0, self.rows - 1.001)
+        x0, y0 = gx.astype(np.int64), gy.astype(np.int64)
+        fx, fy = gx - x0, gy - y0
+        i = y0 * self.cols + x0
+        d = self.flat
+        d00, d01 = d[i], d[i + 1]
+        d10, d11 = d[i + self.cols], d[i + self.cols + 1]
+        bottom = d00 + fx * (d01 - d00)
+        top = d10 + fx * (d11 - d10)
+        return bottom + fy * (top - bottom)
+
+    def distances(self, xy):
+        return self.distances_at(xy[..., 0], xy[..., 1])
+
+
+class Matcher:
+    def __init__(self, params):
+        self.p = params
+        lr, ls = params.llsamplerange, params.llsamplestep
+        ar, as_ = params.lasamplerange, params.lasamplestep
+        lin = np.arange(-lr, lr + 0.5 * ls, ls) if lr > 0 else np.zeros(1)
+        ang = np.arange(-ar, ar + 0.5 * as_, as_) if ar > 0 else np.zeros(1)
+        gx, gy, gt = np.meshgrid(lin, lin, ang, indexing="ij")
+        self.sample_offsets = np.stack([gx.ravel(), gy.ravel(), gt.ravel()], axis=-1)
+
+    def field(self, tilemap, pose, points, margin=0.5):
+        world = transform_points(pose, points)
+        radius = (self.p.kernelSize + 0.5) * self.p.delta
+        window = tilemap.window_around(world[:, 0], world[:, 1], margin + radius + self.p.delta)
+        return LikelihoodField(window, self.p.delta, self.p.occ_thresh, self.p.kernelSize)
+
+    def evaluate(self, field, poses, points):
+        """(log_likelihood, score, matched_beams) for each pose in ``poses`` (K, 3)."""
+        poses = np.asarray(poses, dtype=float)
+        c, s = np.cos(poses[:, 2:3]), np.sin(poses[:, 2:3])
+        px, py = points[:, 0], points[:, 1]
+        d = field.distances_at(poses[:, 0:1] + c * px - s * py, poses[:, 1:2] + s * px + c * py)
+        near = d < field.radius
+        score = np.where(near, np.exp(-d * d / self.p.sigma), 0.0).sum(axis=-1)
+        loglik = -(d * d).sum(axis=-1) / self.p.lsigma
+        return loglik, score, near.sum(axis=-1)
+
+    def optimize(self, field, pose, points):
+        """Hill climbing from ``pose`` with step halving (gmapping's optimize): the best pose and
+        its log-likelihood."""
+        best = np.asarray(pose, dtype=float)
+        best_l = self.evaluate(field, best[None], points)[0][0]
+        steps = np.array([self.p.lstep, self.p.lstep, self.p.astep])
+        refinements = 0
+        for _ in range(_MAX_CLIMB_STEPS):
+            candidates = best + _MOVES * steps
+            loglik = self.evaluate(field, candidates, points)[0]
+            i = int(np.argmax(loglik))
+            if loglik[i] > best_l:
+                best, best_l = candidates[i], loglik[i]
+                best[2] = wrap(best[2])
+            else:
+                refinements += 1
+                if refinements > self.p.iterations:
+                    break
+                steps = steps * 0.5
+        return best, best_l
+
+    def proposal(self, field, mode, points, previous, odometry, motion):
+        """The improved proposal around the matched ``mode``: sample poses in the neighbourhood,
+        weight each by beam likelihood times the motion model's density, and fit a Gaussian.
+        Returns (mean, covariance, log of the summed weights)."""
+        samples = mode + self.sample_offsets
+        samples[:, 2] = wrap(samples[:, 2])
+        loglik = self.evaluate(field, samples, points)[0]
+        logw = loglik / self.p.ogain + motion.log_density(previous, odometry, samples)
+        top = logw.max()
+        w = np.exp(logw - top)
+        total = w.sum()
+        w /= total
+        diff = samples - mode
+        diff[:, 2] = wrap(diff[:, 2])
+        mean_offset = w @ diff
+        centred = diff - mean_offset
+        cov = (centred * w[:, None]).T @ centred
+        mean = mode + mean_offset
+        mean[2] = wrap(mean[2])
+        return mean, cov, top + np.log(total)
+
+
+class MotionModel:
+    """Odometry motion model with gmapping's four error parameters (wiki meaning): translation
+    noise srr per metre + srt per radian, rotation noise str per metre + stt per radian."""
+
+    MIN_SIGMA_XY = 0.002  # m, so a stationary update still has a proper density
+    MIN_SIGMA_YAW = 0.002  # rad
+
+    def __init__(self, params):
+        self.p = params
+
+    def sigmas(self, odometry):
+        rho, theta = float(np.hypot(odometry[0], odometry[1])), abs(float(odometry[2]))
+        s_xy = self.p.srr * rho + self.p.srt * theta + self.MIN_SIGMA_XY
+        s_yaw = self.p.str * rho + self.p.stt * theta + self.MIN_SIGMA_YAW
+        return np.array([s_xy, s_xy, s_yaw])
+
+    def sample(self, previous, odometry, rng):
+        """A pose drawn from p(x_t | x_{t-1} = previous, u = odometry), odometry the relative
+        motion (x, y, yaw) in the previous pose's frame."""
+        noisy = np.asarray(odometry, dtype=float) + rng.normal(0.0, self.sigmas(odometry))
+        return compose(previous, noisy)
+
+    def log_density(self, previous, odometry, poses):
+        """log p(poses | previous, odometry) up to a constant shared by all particles."""
+        rel = relative(previous, poses)
+        err = rel - odometry
+        err[..., 2] = wrap(err[..., 2])
+        return -0.5 * ((err / self.sigmas(odometry)) ** 2).sum(axis=-1)

@@ -1,0 +1,127 @@
+"""slam_gmapping's parameters: one place for each name, default, unit, range and meaning.
+
+Names and defaults are gmapping's (http://wiki.ros.org/gmapping), so its documentation and
+existing launch files apply. ``SlamParams.table()`` gives the rows of the README table.
+"""
+import math
+from dataclasses import dataclass, fields
+
+
+class ParamError(ValueError):
+    """A parameter is out of range; the message names it."""
+
+
+def _p(default, unit, low, high, doc):
+    return {"default": default, "unit": unit, "low": low, "high": high, "doc": doc}
+
+
+# name -> (default, unit, low, high, meaning); low/high None = unbounded, inclusive bounds.
+SPEC = {
+    "particles": _p(30, "", 1, 10000, "number of particles"),
+    "delta": _p(0.05, "m", 1e-3, 10.0, "map resolution (cell side)"),
+    "maxUrange": _p(80.0, "m", 0.01, None, "usable range: beams are cropped to it, max-range beams mark free space up to it"),
+    "maxRange": _p(0.0, "m", 0.0, None, "sensor range: readings at or beyond it are no-returns; 0 = the scan's range_max"),
+    "sigma": _p(0.05, "m^2", 1e-6, None, "scan matcher score kernel: exp(-d^2/sigma) per beam endpoint"),
+    "kernelSize": _p(1, "cells", 0, 20, "search radius around each endpoint for an occupied cell"),
+    "lstep": _p(0.05, "m", 1e-4, None, "initial translational step of the scan matcher"),
+    "astep": _p(0.05, "rad", 1e-4, None, "initial angular step of the scan matcher"),
+    "iterations": _p(5, "", 0, 100, "step refinements (halvings) of the scan matcher"),
+    "lsigma": _p(0.075, "m^2", 1e-6, None, "beam likelihood: -d^2/lsigma per endpoint"),
+    "ogain": _p(3.0, "", 1e-6, None, "gain smoothing the likelihood when weighting particles"),
+    "lskip": _p(0, "", 0, 1000, "use every (lskip+1)-th beam for likelihood and matching"),
+    "minimumScore": _p(0.0, "", 0.0, None, "accept a scan match only above this score, else keep odometry"),
+    "srr": _p(0.1, "m/m", 0.0, None, "odometry error in translation as a function of translation"),
+    "srt": _p(0.2, "m/rad", 0.0, None, "odometry error in translation as a function of rotation"),
+    "str": _p(0.1, "rad/m", 0.0, None, "odometry error in rotation as a function of translation"),
+    "stt": _p(0.2, "rad/rad", 0.0, None, "odometry error in rotation as a function of rotation"),
+    "linearUpdate": _p(1.0, "m", 0.0, None, "process a scan after this much travel"),
+    "angularUpdate": _p(0.5, "rad", 0.0, None, "process a scan after this much rotation"),
+    "temporalUpdate": _p(-1.0, "s", None, None, "process a scan after this long without one; <0 disables"),
+    "resampleThreshold": _p(0.5, "", 0.0, 1.0, "resample when N_eff < resampleThreshold * particles"),
+    "llsamplerange": _p(0.01, "m", 0.0, None, "translational half-width of the proposal's sample neighbourhood"),
+    "llsamplestep": _p(0.01, "m", 1e-5, None, "translational step of the proposal's sample neighbourhood"),
+    "lasamplerange": _p(0.005, "rad", 0.0, None, "angular half-width of the proposal's sample neighbourhood"),
+    "lasamplestep": _p(0.005, "rad", 1e-5, None, "angular step of the proposal's sample neighbourhood"),
+    "xmin": _p(-100.0, "m", None, None, "gmapping's initial map extent; accepted for compatibility (see README: the map grows in tiles)"),
+    "ymin": _p(-100.0, "m", None, None, "as xmin"),
+    "xmax": _p(100.0, "m", None, None, "as xmin"),
+    "ymax": _p(100.0, "m", None, None, "as xmin"),
+    "occ_thresh": _p(0.25, "", 0.0, 1.0, "published cell is occupied when hits/visits exceeds this"),
+    "minimumMatchedBeams": _p(10, "", 0, None, "fewer endpoints near mapped obstacles than this: the scan is not matched, the particle follows odometry (open lawn)"),
+    "seed": _p(0, "", 0, None, "random seed of the filter (reproducible runs)"),
+}
+
+
+@dataclass(frozen=True)
+class SlamParams:
+    particles: int = 30
+    delta: float = 0.05
+    maxUrange: float = 80.0
+    maxRange: float = 0.0
+    sigma: float = 0.05
+    kernelSize: int = 1
+    lstep: float = 0.05
+    astep: float = 0.05
+    iterations: int = 5
+    lsigma: float = 0.075
+    ogain: float = 3.0
+    lskip: int = 0
+    minimumScore: float = 0.0
+    srr: float = 0.1
+    srt: float = 0.2
+    str: float = 0.1
+    stt: float = 0.2
+    linearUpdate: float = 1.0
+    angularUpdate: float = 0.5
+    temporalUpdate: float = -1.0
+    resampleThreshold: float = 0.5
+    llsamplerange: float = 0.01
+    llsamplestep: float = 0.01
+    lasamplerange: float = 0.005
+    lasamplestep: float = 0.005
+    xmin: float = -100.0
+    ymin: float = -100.0
+    xmax: float = 100.0
+    ymax: float = 100.0
+    occ_thresh: float = 0.25
+    minimumMatchedBeams: int = 10
+    seed: int = 0
+
+    def __post_init__(self):
+        for f in fields(self):
+            spec = SPEC[f.name]
+            value = getattr(self, f.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ParamError(f"parameter ~{f.name} must be a finite number, got {value!r}")
+            if f.type in (int, "int") and int(value) != value:
+                raise ParamError(f"parameter ~{f.name} must be an integer, got {value!r}")
+            if spec["low"] is not None and value < spec["low"]:
+                raise ParamError(f"parameter ~{f.name} must be >= {spec['low']}, got {value!r}")
+            if spec["high"] is not None and value > spec["high"]:
+                raise ParamError(f"parameter ~{f.name} must be <= {spec['high']}, got {value!r}")
+        if self.xmin >= self.xmax or self.ymin >= self.ymax:
+            raise ParamError("parameters ~xmin < ~xmax and ~ymin < ~ymax are required")
+
+    @classmethod
+    def from_params(cls, get):
+        """``get(name, default)`` returns the parameter (e.g. ``rospy.get_param('~' + name, d)``)."""
+        values = {}
+        for f in fields(cls):
+            value = get(f.name, f.default)
+            if f.type in (int, "int") and isinstance(value, float) and value.is_integer():
+                value = int(value)
+            values[f.name] = value
+        return cls(**values)
+
+    def usable_range(self, scan_range_max):
+        """(maxUrange, maxRange) for a scan, with gmapping's defaults from the scan's range_max."""
+        max_range = self.maxRange if self.maxRange > 0 else scan_range_max
+        return min(self.maxUrange, max_range), max_range
+
+    @staticmethod
+    def table():
+        """Markdown rows: name | default | unit | meaning."""
+        rows = ["| parameter | default | unit | meaning |", "| --- | --- | --- | --- |"]
+        for name, spec in SPEC.items():
+            rows.append(f"| `~{name}` | {spec['default']} | {spec['unit']} | {spec['doc']} |")
+        return "\n".join(rows)

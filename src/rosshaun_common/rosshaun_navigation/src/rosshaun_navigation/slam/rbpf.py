@@ -1,0 +1,245 @@
+"""Grid SLAM with a Rao-Blackwellized particle filter (Grisetti, Stachniss, Burgard 2007), the
+algorithm of gmapping, with no ROS dependency.
+
+For each processed scan, every particle
+1. draws a pose from the odometry motion model,
+2. scan-matches around it against its own map (hill climbing on the likelihood field),
+3. samples its new pose from a Gaussian fitted to the likelihood x motion density in the matched
+   neighbourhood (the improved proposal) and multiplies its weight by that neighbourhood's total
+   (with too few endpoints near mapped obstacles — an open lawn — it keeps the odometry sample
+   instead, so the map degrades toward odometry rather than being bent by a bad match);
+then the filter resamples only when N_eff = 1 / sum(w^2) falls below resampleThreshold * N
+(low-variance resampling; children share their parent's map tiles and trajectory) and every
+particle adds the scan to its map.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .geometry import compose, inverse, relative, transform_points, wrap
+from .matcher import Matcher, MotionModel
+from .params import SlamParams
+from .scan import prepare_scan
+from .tilemap import TileMap
+
+
+class TrajectoryNode:
+    """One processed scan's pose in a particle's history; particles share their common past."""
+
+    __slots__ = ("pose", "stamp", "parent")
+
+    def __init__(self, pose, stamp, parent):
+        self.pose, self.stamp, self.parent = pose, stamp, parent
+
+
+class Particle:
+    __slots__ = ("pose", "map", "log_weight", "node")
+
+    def __init__(self, pose, tilemap, log_weight=0.0, node=None):
+        self.pose, self.map, self.log_weight, self.node = pose, tilemap, log_weight, node
+
+
+@dataclass
+class SlamStats:
+    scans_received: int = 0
+    scans_processed: int = 0
+    matches_accepted: int = 0   # particle updates that used the scan match
+    matches_rejected: int = 0   # particle updates that kept odometry (too little structure)
+    resamples: int = 0
+    last_neff: float = 0.0
+
+
+def normalized_weights(log_weights):
+    lw = np.asarray(log_weights, dtype=float)
+    w = np.exp(lw - lw.max())
+    return w / w.sum()
+
+
+def effective_sample_size(weights):
+    """N_eff = 1 / sum(w_i^2) of normalized weights."""
+    w = np.asarray(weights, dtype=float)
+    return 1.0 / float(np.sum(w * w))
+
+
+def low_variance_resample(weights, rng):
+    """Indices drawn with probability ``weights`` (systematic resampling: one random offset)."""
+    w = np.asarray(weights, dtype=float)
+    n = w.size
+    positions = (rng.random() + np.arange(n)) / n
+    cumulative = np.cumsum(w)
+    cumulative[-1] = 1.0
+    return np.searchsorted(cumulative, positions, side="right").clip(0, n - 1)
+
+
+class GridSlam:
+    """``laser_pose``: the laser's (x, y, yaw) in base_link. Feed scans with ``add_scan``; the
+    odometry pose is base_link's pose in the odom frame at the scan's time."""
+
+    def __init__(self, params: SlamParams, laser_pose=(0.0, 0.0, 0.0), rng=None):
+        self.p = params
+        self.laser_pose = np.asarray(laser_pose, dtype=float)
+        self.rng = rng if rng is not None else np.random.default_rng(params.seed)
+        self.matcher = Matcher(params)
+        self.motion = MotionModel(params)
+        self.particles = []
+        self.stats = SlamStats()
+        self.best_index = 0
+        self._odom_last = None       # odometry at the last processed scan
+        self._odom_prev_scan = None  # odometry at the last received scan
+        self._stamp_last = None
+        self._linear = 0.0
+        self._angular = 0.0
+
+    # --- input --------------------------------------------------------------------------------
+
+    def add_scan(self, ranges, angle_min, angle_increment, range_min, range_max, odom_pose, stamp):
+        """Consider one scan; returns True when it was processed (moved or waited enough)."""
+        odom_pose = np.asarray(odom_pose, dtype=float)
+        self.stats.scans_received += 1
+        if self._odom_prev_scan is not None:
+            step = relative(self._odom_prev_scan, odom_pose)
+            self._linear += float(np.hypot(step[0], step[1]))
+            self._angular += abs(float(step[2]))
+        self._odom_prev_scan = odom_pose
+        if self.particles:
+            moved = self._linear >= self.p.linearUpdate or self._angular >= self.p.angularUpdate
+            waited = self.p.temporalUpdate >= 0 and stamp - self._stamp_last >= self.p.temporalUpdate
+            if not (moved or waited):
+                return False
+        usable, max_range = self.p.usable_range(range_max)
+        scan = prepare_scan(ranges, angle_min, angle_increment, range_min, range_max, self.laser_pose,
+                            usable, max_range, self.p.delta, self.p.lskip)
+        if not self.particles:
+            self.particles = [Particle(odom_pose.copy(), TileMap(self.p.delta)) for _ in range(self.p.particles)]
+        else:
+            self._move_and_weight(scan, relative(self._odom_last, odom_pose))
+            self._resample_if_needed()
+        for particle in self.particles:
+            self._register(particle, scan)
+            particle.node = TrajectoryNode(particle.pose.copy(), stamp, particle.node)
+        self._odom_last = odom_pose
+        self._stamp_last = stamp
+        self._linear = self._angular = 0.0
+        self.stats.scans_processed += 1
+        return True
+
+    def _move_and_weight(self, scan, odometry):
+        enough_points = scan.match_points.shape[0] >= max(self.p.minimumMatchedBeams, 1)
+        for particle in self.particles:
+            previous = particle.pose
+            predicted = self.motion.sample(previous, odometry, self.rng)
+            if not enough_points:
+                particle.pose = predicted
+                self.stats.matches_rejected += 1
+                continue
+            field = self.matcher.field(particle.map, predicted, scan.match_points)
+            matched, _ = self.matcher.optimize(field, predicted, scan.match_points)
+            loglik, score, near = self.matcher.evaluate(field, matched[None], scan.match_points)
+            if near[0] < self.p.minimumMatchedBeams or score[0] <= self.p.minimumScore:
+                particle.pose = predicted
+                particle.log_weight += self.matcher.evaluate(field, predicted[None], scan.match_points)[0][0] / self.p.ogain
+                self.stats.matches_rejected += 1
+                continue
+            mean, cov, log_eta = self.matcher.proposal(field, matched, scan.match_points, previous, odometry, self.motion)
+            chol = np.linalg.cholesky(cov + np.diag([1e-10, 1e-10, 1e-12]))
+            pose = mean + chol @ self.rng.standard_normal(3)
+            pose[2] = wrap(pose[2])
+            particle.pose = pose
+            particle.log_weight += log_eta
+            self.stats.matches_accepted += 1
+
+    def _resample_if_needed(self):
+        w = normalized_weights([p.log_weight for p in self.particles])
+        best = int(np.argmax(w))
+        neff = effective_sample_size(w)
+        self.stats.last_neff = neff
+        if neff >= self.p.resampleThreshold * len(self.particles):
+            self.best_index = best
+            return
+        indices = low_variance_resample(w, self.rng)
+        children = []
+        for i in indices:
+            parent = self.particles[i]
+            children.append(Particle(parent.pose.copy(), parent.map.fork(), 0.0, parent.node))
+        self.particles = children
+        self.best_index = int(np.nonzero(indices == best)[0][0]) if np.any(indices == best) else 0
+        self.stats.resamples += 1
+
+    def _register(self, particle, scan):
+        """Add the scan to the particle's map at its pose: visits along every beam, hits at the
+        endpoints."""
+
+        res = self.p.delta
+        hits = transform_points(particle.pose, scan.hit_points)
+        free = transform_points(particle.pose, scan.free_points)
+        everything = np.concatenate([hits, free, particle.pose[None, :2]])
+        window = particle.map.window_around(everything[:, 0], everything[:, 1], res)
+        cols = window.shape[1]
+
+        def cell_ids(xy):
+            c = np.floor(xy[:, 0] / res).astype(np.int64) - window.col0
+            r = np.floor(xy[:, 1] / res).astype(np.int64) - window.row0
+            return r * cols + c
+
+        free_ids = cell_ids(free)
+        if free_ids.size:
+            # consecutive samples of one beam in one cell count as one visit
+            keep = np.ones(free_ids.size, dtype=bool)
+            keep[1:] = free_ids[1:] != free_ids[:-1]
+            free_ids = free_ids[keep]
+        particle.map.add(window, cell_ids(hits), free_ids)
+
+    # --- output -------------------------------------------------------------------------------
+
+    @property
+    def initialized(self):
+        return bool(self.particles)
+
+    @property
+    def best(self) -> Particle:
+        return self.particles[self.best_index]
+
+    def best_pose(self):
+        return self.best.pose.copy()
+
+    def map_to_odom(self):
+        """The map -> odom transform (x, y, yaw) implied by the best particle at the last
+        processed scan."""
+        if not self.particles:
+            return np.zeros(3)
+        return compose(self.best.pose, inverse(self._odom_last))
+
+    def best_map(self, frame_id="map"):
+        if not self.particles:
+            return None
+        return self.best.map.to_occupancy(self.p.occ_thresh, frame_id)
+
+    def trajectory(self):
+        """[(stamp, pose)] of the best particle for every processed scan, oldest first."""
+        out = []
+        node = self.best.node if self.particles else None
+        while node is not None:
+            out.append((node.stamp, node.pose))
+            node = node.parent
+        out.reverse()
+        return out
+
+    def entropy(self):
+        """Entropy of the normalized particle weights (gmapping's ~entropy)."""
+        if not self.particles:
+            return 0.0
+        w = normalized_weights([p.log_weight for p in self.particles])
+        w = w[w > 0]
+        return float(-(w * np.log(w)).sum())
+
+    def shared_tile_fraction(self):
+        """Fraction of the particles' tile references that point at a tile shared with another
+        particle (1 right after resampling from one parent, 0 for independent maps)."""
+        refs = {}
+        total = 0
+        for p in self.particles:
+            for i in p.map.tile_ids():
+                refs[i] = refs.get(i, 0) + 1
+                total += 1
+        shared = sum(c for c in refs.values() if c > 1)
+        return shared / total if total else 0.0

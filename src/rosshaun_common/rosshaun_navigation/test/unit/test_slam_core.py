@@ -1,0 +1,244 @@
+"""The RBPF SLAM core on synthetic data: matcher, weights and resampling, map update, tiles."""
+import math
+
+import numpy as np
+import pytest
+
+from rosshaun_navigation.slam import GridSlam, ParamError, SlamParams, TileMap
+from rosshaun_navigation.slam import effective_sample_size, low_variance_resample, normalized_weights
+from rosshaun_navigation.slam.geometry import compose, relative
+from rosshaun_navigation.slam.matcher import Matcher
+from rosshaun_navigation.slam.rbpf import Particle
+from rosshaun_navigation.slam.scan import prepare_scan
+from rosshaun_navigation.slam.tilemap import TILE
+
+from slam_world import cast, drifting_odometry, loop_path, room_world
+
+ANGLES = np.linspace(-1.9199, 1.9199, 470)  # the 3sd sweep
+LASER = np.array([0.3, 0.0, 0.0])
+MAX_RANGE = 6.0
+
+
+def _scan(world, pose, rng=None, noise=0.0):
+    r = cast(world, compose(pose, LASER), ANGLES, MAX_RANGE)
+    if rng is not None and noise:
+        r = r + rng.normal(0.0, noise, r.size)
+    return r
+
+
+def _prepared(ranges, params):
+    usable, max_range = params.usable_range(MAX_RANGE)
+    return prepare_scan(ranges, ANGLES[0], ANGLES[1] - ANGLES[0], 0.05, MAX_RANGE, LASER, usable, max_range,
+                        params.delta)
+
+
+def _mapped_particle(params, pose, world):
+    slam = GridSlam(params, LASER)
+    particle = Particle(np.asarray(pose, dtype=float), TileMap(params.delta))
+    slam._register(particle, _prepared(_scan(world, pose), params))
+    return slam, particle
+
+
+def test_scan_matcher_converges_from_a_known_offset():
+    params = SlamParams(maxUrange=MAX_RANGE)
+    world = room_world()
+    truth = np.array([2.0, 2.0, 0.3])
+    slam, particle = _mapped_particle(params, truth, world)
+    scan = _prepared(_scan(world, truth), params)
+    start = truth + np.array([0.12, -0.10, 0.07])
+    field = slam.matcher.field(particle.map, start, scan.match_points)
+    matched, _ = slam.matcher.optimize(field, start, scan.match_points)
+    assert np.hypot(*(matched[:2] - truth[:2])) < 0.03
+    assert abs(matched[2] - truth[2]) < 0.015
+    # the start was worse by both measures the filter uses
+    l_start, s_start, _ = slam.matcher.evaluate(field, start[None], scan.match_points)
+    l_best, s_best, near = slam.matcher.evaluate(field, matched[None], scan.match_points)
+    assert l_best[0] > l_start[0] and s_best[0] > s_start[0]
+    assert near[0] > 0.9 * scan.match_points.shape[0]
+
+
+def test_proposal_is_a_gaussian_around_the_match():
+    params = SlamParams(maxUrange=MAX_RANGE, llsamplerange=0.02, llsamplestep=0.01,
+                        lasamplerange=0.01, lasamplestep=0.005)
+    world = room_world()
+    truth = np.array([2.0, 2.0, 0.3])
+    slam, particle = _mapped_particle(params, truth, world)
+    scan = _prepared(_scan(world, truth), params)
+    field = slam.matcher.field(particle.map, truth, scan.match_points)
+    previous = truth - np.array([0.3, 0.0, 0.0])
+    odometry = relative(previous, truth)
+    mean, cov, log_eta = slam.matcher.proposal(field, truth, scan.match_points, previous, odometry, slam.motion)
+    assert np.hypot(*(mean[:2] - truth[:2])) < 0.01
+    assert np.all(np.linalg.eigvalsh(cov) > 0)
+    assert np.all(np.sqrt(np.diag(cov)) < np.array([0.02, 0.02, 0.01]))
+    # a neighbourhood far from where the scan fits has a far smaller total weight
+    _, _, log_eta_off = slam.matcher.proposal(field, truth + [0.2, 0.2, 0.0], scan.match_points, previous,
+                                              odometry, slam.motion)
+    assert log_eta_off < log_eta - 5.0
+
+
+def test_effective_sample_size():
+    assert effective_sample_size(np.full(10, 0.1)) == pytest.approx(10.0)
+    assert effective_sample_size([0.0, 1.0, 0.0]) == pytest.approx(1.0)
+    assert effective_sample_size(normalized_weights([0.0, 0.0, -1000.0, -1000.0])) == pytest.approx(2.0)
+
+
+def test_low_variance_resampling_follows_the_weights():
+    rng = np.random.default_rng(7)
+    assert list(low_variance_resample([0.0, 1.0, 0.0, 0.0], rng)) == [1, 1, 1, 1]
+    weights = np.array([0.5, 0.25, 0.125, 0.125])
+    counts = np.bincount(low_variance_resample(weights, rng), minlength=4)
+    # systematic resampling with n * w integral reproduces the proportions exactly
+    assert list(counts) == [2, 1, 0, 1] or list(counts) == [2, 1, 1, 0]
+    big = np.bincount(low_variance_resample(np.repeat(weights, 25) / 25, rng), minlength=100)
+    assert big.sum() == 100
+
+
+def test_selective_resampling_only_when_neff_is_low():
+    params = SlamParams(particles=8, resampleThreshold=0.5)
+    slam = GridSlam(params, LASER, rng=np.random.default_rng(1))
+    slam.particles = [Particle(np.zeros(3), TileMap(0.05), log_weight=-0.01 * i) for i in range(8)]
+    slam._resample_if_needed()
+    assert slam.stats.resamples == 0
+    assert [p.log_weight for p in slam.particles] == pytest.approx([-0.01 * i for i in range(8)])
+    slam.particles[3].log_weight = 50.0
+    slam._resample_if_needed()
+    assert slam.stats.resamples == 1
+    assert all(p.log_weight == 0.0 for p in slam.particles)
+    assert slam.best_index == 0 and len(slam.particles) == 8
+
+
+def test_map_update_marks_walls_free_space_and_leaves_the_rest_unknown():
+    params = SlamParams(maxUrange=4.0, maxRange=MAX_RANGE)
+    world = room_world()
+    pose = np.array([1.0, 1.0, 0.0])  # laser at (1.3, 1.0) looking +x at the partition 2.7 m away
+    ranges = _scan(world, pose)
+    ranges[:10] = np.nan
+    ranges[10:20] = 0.0
+    ranges[20:30] = -np.inf
+    _, particle = _mapped_particle(params, pose, world)
+    particle.map = TileMap(params.delta)
+    GridSlam(params, LASER)._register(particle, _prepared(ranges, params))
+    grid = particle.map.to_occupancy(params.occ_thresh)
+    at = lambda x, y: grid.data[grid.world_to_cell(x, y)[::-1]]  # noqa: E731
+    assert at(4.0 - 0.01, 1.0) == 100 or at(4.0 + 0.01, 1.0) == 100  # the partition, straight ahead
+    assert at(2.5, 1.0) == 0  # between laser and wall
+    c, r = grid.world_to_cell(5.0, 1.0)  # behind the partition: never seen
+    assert not grid.in_bounds(c, r) or grid.data[r, c] == -1
+
+
+def test_max_range_beams_mark_free_space_up_to_max_urange():
+    params = SlamParams(maxUrange=3.0, maxRange=MAX_RANGE)
+    ranges = np.full(ANGLES.size, np.inf)
+    ranges[::2] = MAX_RANGE  # at maxRange: a no-return as well
+    particle = Particle(np.zeros(3), TileMap(params.delta))
+    GridSlam(params, LASER)._register(particle, _prepared(ranges, params))
+    grid = particle.map.to_occupancy(params.occ_thresh)
+    assert not grid.occupied().any()
+    at = lambda x, y: grid.data[grid.world_to_cell(x, y)[::-1]]  # noqa: E731
+    assert at(0.3 + 2.8, 0.0) == 0
+    c, r = grid.world_to_cell(0.3 + 3.3, 0.0)
+    assert not grid.in_bounds(c, r) or grid.data[r, c] == -1
+
+
+def test_forked_maps_share_tiles_until_written():
+    params = SlamParams(maxUrange=MAX_RANGE)
+    world = room_world()
+    _, particle = _mapped_particle(params, np.array([2.0, 2.0, 0.0]), world)
+    parent = particle.map
+    before = parent.to_occupancy().data.copy()
+    child = parent.fork()
+    assert child.tile_ids() == parent.tile_ids()
+    child_particle = Particle(np.array([2.0, 2.0, math.pi]), child)
+    GridSlam(params, LASER)._register(child_particle, _prepared(_scan(world, child_particle.pose), params))
+    np.testing.assert_array_equal(parent.to_occupancy().data, before)  # the parent is untouched
+    shared = child.tile_ids() & parent.tile_ids()
+    assert 0 < len(shared) < parent.tile_count  # untouched tiles still shared, rescanned ones copied
+
+
+def test_map_grows_wherever_scans_reach():
+    params = SlamParams(maxUrange=MAX_RANGE)
+    tm = TileMap(params.delta)
+    far = Particle(np.array([-350.0, 420.0, 1.0]), tm)  # far outside gmapping's default +-100 m
+    world = room_world() + np.array([-354.0, 418.0, -354.0, 418.0])
+    GridSlam(params, LASER)._register(far, _prepared(_scan(world, far.pose), params))
+    grid = tm.to_occupancy()
+    assert grid.occupied().sum() > 50
+    assert grid.origin[0] < -350.0 < grid.origin[0] + grid.width * grid.resolution
+    assert grid.width * grid.height < 400 * 400  # only the explored area is allocated
+    assert tm.tile_count * TILE * TILE >= grid.width * grid.height
+
+
+def _run(world, truth, odom, params, every=4, noise=0.01, seed=3):
+    rng = np.random.default_rng(seed)
+    slam = GridSlam(params, LASER)
+    for k in range(0, len(truth), every):
+        slam.add_scan(_scan(world, truth[k], rng, noise), ANGLES[0], ANGLES[1] - ANGLES[0], 0.05, MAX_RANGE,
+                      odom[k], 0.1 * k)
+    traj = slam.trajectory()
+    index = [int(round(stamp / 0.1)) for stamp, _ in traj]
+    est = np.array([pose for _, pose in traj])
+    return slam, est, truth[index], odom[index]
+
+
+def _rmse(a, b):
+    return float(np.sqrt(np.mean(np.sum((a[:, :2] - b[:, :2]) ** 2, axis=1))))
+
+
+def test_slam_beats_drifting_odometry_around_a_room():
+    world = room_world()
+    truth = loop_path([(1, 1), (3, 1), (3, 3), (5, 4.5), (7, 4.5), (7, 0.6), (5, 0.6), (5, 3), (1, 3), (1, 1)],
+                      step=0.05, turn_step=0.05)
+    odom = drifting_odometry(truth, np.random.default_rng(1))
+    params = SlamParams(particles=10, maxUrange=MAX_RANGE, maxRange=MAX_RANGE, linearUpdate=0.3,
+                        angularUpdate=0.25, llsamplerange=0.02, llsamplestep=0.02, lasamplerange=0.01,
+                        lasamplestep=0.01, seed=2)
+    slam, est, gt, od = _run(world, truth, odom, params)
+    assert len(est) == slam.stats.scans_processed
+    assert _rmse(od, gt) > 0.3  # the odometry really drifts
+    assert _rmse(est, gt) < 0.12
+    assert slam.stats.matches_accepted > 0.9 * (slam.stats.scans_processed - 1) * params.particles
+    stamps = [s for s, _ in slam.trajectory()]
+    assert stamps == sorted(stamps)
+
+
+def test_featureless_lawn_degrades_to_odometry_without_inventing_obstacles():
+    # an open lawn: one thin post, seen by a handful of beams at a time
+    empty = np.array([(3.0, 1.5, 3.0, 1.55)])
+    truth = loop_path([(0, 0), (5, 0), (5, 3)], step=0.05, turn_step=0.05)
+    odom = drifting_odometry(truth, np.random.default_rng(4))
+    params = SlamParams(particles=5, maxUrange=4.0, maxRange=MAX_RANGE, linearUpdate=0.3, angularUpdate=0.25,
+                        srr=0.01, srt=0.01, str=0.01, stt=0.01, seed=5)
+    slam, est, gt, od = _run(empty, truth, odom, params)
+    assert slam.stats.matches_accepted == 0
+    assert slam.stats.matches_rejected == (slam.stats.scans_processed - 1) * params.particles
+    assert _rmse(est, od) < 0.2  # follows odometry, up to the motion model's own noise
+    assert _rmse(est, gt) < _rmse(od, gt) + 0.1
+    grid = slam.best_map()
+    assert grid.occupied().sum() < 10 and grid.free().sum() > 1000
+
+
+def test_entropy_and_map_to_odom():
+    params = SlamParams(particles=4, maxUrange=MAX_RANGE)
+    slam = GridSlam(params, LASER)
+    odom = np.array([1.0, 2.0, 0.5])
+    slam.add_scan(_scan(room_world(), np.array([2.0, 2.0, 0.5])), ANGLES[0], ANGLES[1] - ANGLES[0], 0.05,
+                  MAX_RANGE, odom, 0.0)
+    assert slam.entropy() == pytest.approx(math.log(4))
+    np.testing.assert_allclose(slam.map_to_odom(), 0.0, atol=1e-12)  # starts at the odometry pose
+    slam.particles[0].pose = compose(np.array([0.5, 0.0, 0.1]), odom)
+    slam.particles[0].log_weight = 10.0
+    slam._resample_if_needed()
+    np.testing.assert_allclose(compose(slam.map_to_odom(), odom), slam.best_pose(), atol=1e-9)
+
+
+def test_parameters_are_validated_by_name():
+    with pytest.raises(ParamError, match="particles"):
+        SlamParams(particles=0)
+    with pytest.raises(ParamError, match="resampleThreshold"):
+        SlamParams.from_params(lambda name, default: 1.5 if name == "resampleThreshold" else default)
+    with pytest.raises(ParamError, match="xmin"):
+        SlamParams(xmin=5.0, xmax=1.0)
+    p = SlamParams.from_params(lambda name, default: 3.0 if name == "iterations" else default)
+    assert p.iterations == 3 and isinstance(p.iterations, int)
+    assert "`~maxUrange`" in SlamParams.table()
