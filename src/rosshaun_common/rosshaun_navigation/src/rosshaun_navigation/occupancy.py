@@ -218,12 +218,19 @@ def encode_pixels(grid: OccupancyMap, mode="trinary", occupied_thresh=65, free_t
     return pixels
 
 
-def save_map(basename, grid: OccupancyMap, mode="trinary", occupied_thresh=0.65, free_thresh=0.196):
+def save_map(basename, grid: OccupancyMap, mode="trinary", occupied_thresh=0.65, free_thresh=0.196,
+             threshold_occupied=None, threshold_free=None):
     """Write ``basename``.pgm and ``basename``.yaml as map_saver does, each atomically (the image
-    first, so a YAML never points at a missing or half-written image). Returns the YAML path."""
+    first, so a YAML never points at a missing or half-written image). Returns the YAML path.
+
+    ``threshold_occupied`` / ``threshold_free`` (0..100, map_saver's --occ / --free, default the
+    YAML thresholds x 100) decide which cell values become occupied / free pixels in trinary mode;
+    the YAML always carries ``occupied_thresh`` / ``free_thresh`` for reading the image back."""
     if mode not in MODES:
         raise MapError(f"unknown map mode {mode!r}; expected one of {', '.join(MODES)}")
-    pixels = encode_pixels(grid, mode, int(round(occupied_thresh * 100)), int(round(free_thresh * 100)))
+    occ = int(round(occupied_thresh * 100)) if threshold_occupied is None else int(threshold_occupied)
+    free = int(round(free_thresh * 100)) if threshold_free is None else int(threshold_free)
+    pixels = encode_pixels(grid, mode, occ, free)
     header = f"P5\n# CREATOR: rosshaun map_saver {grid.resolution:.3f} m/pix\n{grid.width} {grid.height}\n255\n"
     image_path = basename + ".pgm"
     _atomic_write(image_path, header.encode("ascii") + pixels.tobytes())

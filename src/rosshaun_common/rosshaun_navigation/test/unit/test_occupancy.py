@@ -98,3 +98,10 @@ def test_occupancy_grid_message_roundtrip():
     back = from_occupancy_grid(msg)
     np.testing.assert_array_equal(back.data, grid.data)
     assert back.origin == pytest.approx(grid.origin)
+
+
+def test_map_saver_pixel_thresholds_decide_trinary_cells(tmp_path):
+    grid = OccupancyMap(np.array([[10, 22, 30, 64, 66, -1]]), 0.05)
+    back = load_map(save_map(str(tmp_path / "t"), grid, threshold_occupied=65, threshold_free=25))
+    # map_saver --occ 65 --free 25: <= 25 free, >= 65 occupied, the rest unknown
+    assert list(back.data[0]) == [FREE, FREE, UNKNOWN, UNKNOWN, OCCUPIED, UNKNOWN]
