@@ -4,3 +4,6 @@ project(rosshaun_navigation)
 find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
+
+catkin_install_python(PROGRAMS nodes/slam_gmapping nodes/map_server nodes/map_saver
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
