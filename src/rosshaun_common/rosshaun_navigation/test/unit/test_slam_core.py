@@ -12,7 +12,7 @@ from rosshaun_navigation.slam.rbpf import Particle
 from rosshaun_navigation.slam.scan import prepare_scan
 from rosshaun_navigation.slam.tilemap import TILE
 
-from slam_world import cast, drifting_odometry, loop_path, room_world
+from rosshaun_navigation.slam.synthetic import cast, drifting_odometry, loop_path, room_world
 
 ANGLES = np.linspace(-1.9199, 1.9199, 470)  # the 3sd sweep
 LASER = np.array([0.3, 0.0, 0.0])

@@ -1,9 +1,9 @@
-"""A small synthetic world for the SLAM tests: walls as line segments, exact ray casting, a
-drive with drifting odometry, and the true raster of the walls."""
+"""A small synthetic world for tests and the rostest, with no simulator needed: walls as line
+segments, exact ray casting, a drive with drifting odometry, and the true raster of the walls."""
 import numpy as np
 
-from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
-from rosshaun_navigation.slam.geometry import compose, relative, wrap
+from ..occupancy import FREE, OCCUPIED, OccupancyMap
+from .geometry import compose, relative, wrap
 
 
 def box(x0, y0, x1, y1):
