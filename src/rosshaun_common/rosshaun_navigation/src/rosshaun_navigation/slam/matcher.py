@@ -41,8 +41,14 @@ class LikelihoodField:
         """Clipped distance to the nearest occupied cell at map-frame points, interpolated
         bilinearly between cell centres; points outside the window get the clip distance."""
         inv = 1.0 / self.resolution
-        gx = np.clip(xs * inv - self.col_offset, 0.0, self.cols - 1.001)
-        gy = np.clip(ys * inv - self.row_offset, 0.0, self.rows - 1.001)
+        gx = xs * inv
+        gx -= self.col_offset
+        np.maximum(gx, 0.0, out=gx)
+        np.minimum(gx, self.cols - 1.001, out=gx)
+        gy = ys * inv
+        gy -= self.row_offset
+        np.maximum(gy, 0.0, out=gy)
+        np.minimum(gy, self.rows - 1.001, out=gy)
         x0, y0 = gx.astype(np.int64), gy.astype(np.int64)
         fx, fy = gx - x0, gy - y0
         i = y0 * self.cols + x0
@@ -73,12 +79,21 @@ class Matcher:
         window = tilemap.window_around(world[:, 0], world[:, 1], margin + radius + self.p.delta)
         return LikelihoodField(window, self.p.delta, self.p.occ_thresh, self.p.kernelSize)
 
-    def evaluate(self, field, poses, points):
-        """(log_likelihood, score, matched_beams) for each pose in ``poses`` (K, 3)."""
+    def distances(self, field, poses, points):
+        """(K, M) clipped distances of the M ``points`` (base frame) at each of the K ``poses``."""
         poses = np.asarray(poses, dtype=float)
         c, s = np.cos(poses[:, 2:3]), np.sin(poses[:, 2:3])
         px, py = points[:, 0], points[:, 1]
-        d = field.distances_at(poses[:, 0:1] + c * px - s * py, poses[:, 1:2] + s * px + c * py)
+        return field.distances_at(poses[:, 0:1] + (c * px - s * py), poses[:, 1:2] + (s * px + c * py))
+
+    def loglik(self, field, poses, points):
+        """Beam log-likelihood of each pose (K,): sum of -d^2 / lsigma."""
+        d = self.distances(field, poses, points)
+        return np.einsum("ij,ij->i", d, d) * (-1.0 / self.p.lsigma)
+
+    def evaluate(self, field, poses, points):
+        """(log_likelihood, score, matched_beams) for each pose in ``poses`` (K, 3)."""
+        d = self.distances(field, poses, points)
         near = d < field.radius
         score = np.where(near, np.exp(-d * d / self.p.sigma), 0.0).sum(axis=-1)
         loglik = -(d * d).sum(axis=-1) / self.p.lsigma
@@ -88,12 +103,12 @@ class Matcher:
         """Hill climbing from ``pose`` with step halving (gmapping's optimize): the best pose and
         its log-likelihood."""
         best = np.asarray(pose, dtype=float)
-        best_l = self.evaluate(field, best[None], points)[0][0]
+        best_l = self.loglik(field, best[None], points)[0]
         steps = np.array([self.p.lstep, self.p.lstep, self.p.astep])
         refinements = 0
         for _ in range(_MAX_CLIMB_STEPS):
             candidates = best + _MOVES * steps
-            loglik = self.evaluate(field, candidates, points)[0]
+            loglik = self.loglik(field, candidates, points)
             i = int(np.argmax(loglik))
             if loglik[i] > best_l:
                 best, best_l = candidates[i], loglik[i]
@@ -111,7 +126,7 @@ class Matcher:
         Returns (mean, covariance, log of the summed weights)."""
         samples = mode + self.sample_offsets
         samples[:, 2] = wrap(samples[:, 2])
-        loglik = self.evaluate(field, samples, points)[0]
+        loglik = self.loglik(field, samples, points)
         logw = loglik / self.p.ogain + motion.log_density(previous, odometry, samples)
         top = logw.max()
         w = np.exp(logw - top)

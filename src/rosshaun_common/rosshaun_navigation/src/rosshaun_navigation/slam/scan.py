@@ -40,9 +40,10 @@ def prepare_scan(ranges, angle_min, angle_increment, range_min, range_max, laser
     hit_local = directions[hit] * length[hit, None]
     match_local = hit_local[:: lskip + 1]
 
-    # Free samples every half cell from the laser to half a cell before the endpoint (to the end
-    # for beams without an obstacle), so no sample falls in the obstacle's own cell.
-    step = 0.5 * resolution
+    # Free samples every cell length (as many cells as a Bresenham line visits) from the laser
+    # to half a cell before the endpoint (to the end for beams without an obstacle), so no
+    # sample falls in the obstacle's own cell.
+    step = resolution
     end = np.where(hit, length - 0.5 * resolution, length)
     counts = np.where(informative, np.ceil(np.maximum(end, 0.0) / step), 0).astype(np.int64)
     total = int(counts.sum())
