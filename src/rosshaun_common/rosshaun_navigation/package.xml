@@ -18,4 +18,7 @@
   <exec_depend>python3-pil</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <depend>tf2_ros</depend>
+  <depend>diagnostic_msgs</depend>
+  <exec_depend>rosbash</exec_depend>
 </package>
