@@ -7,7 +7,6 @@ import pytest
 from rosshaun_navigation.slam import GridSlam, ParamError, SlamParams, TileMap
 from rosshaun_navigation.slam import effective_sample_size, low_variance_resample, normalized_weights
 from rosshaun_navigation.slam.geometry import compose, relative
-from rosshaun_navigation.slam.matcher import Matcher
 from rosshaun_navigation.slam.rbpf import Particle
 from rosshaun_navigation.slam.scan import prepare_scan
 from rosshaun_navigation.slam.tilemap import TILE

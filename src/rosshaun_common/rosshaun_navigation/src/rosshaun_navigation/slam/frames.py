@@ -34,9 +34,9 @@ def laser_mount(translation, quaternion, tilt_tolerance=0.1) -> LaserMount:
     """The laser's planar mount from base->laser (translation (x, y, z), quaternion (x, y, z, w)).
     Rejects a scan plane tilted more than ``tilt_tolerance`` rad from horizontal."""
     qx, qy, qz, qw = quaternion
-    # rotation matrix columns: the laser's x and z axes in the base frame
+    # from the rotation matrix: the laser x axis (xx, xy) and the z component of its z axis
     xx, xy = 1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy + qz * qw)
-    zx, zy, zz = 2 * (qx * qz + qy * qw), 2 * (qy * qz - qx * qw), 1 - 2 * (qx * qx + qy * qy)
+    zz = 1 - 2 * (qx * qx + qy * qy)  # z component of the laser z axis
     tilt = math.acos(max(-1.0, min(1.0, abs(zz))))
     if tilt > tilt_tolerance:
         raise LaserMountError(f"the laser's scan plane is tilted {tilt:.3f} rad from the base frame's x-y plane")
