@@ -99,30 +99,19 @@ class Matcher:
         loglik = -(d * d).sum(axis=-1) / self.p.lsigma
         return loglik, score, near.sum(axis=-1)
 
-    def optimize(self, field, pose, points, prior=None):
+    def optimize(self, field, pose, points):
         """Hill climbing from ``pose`` with step halving (gmapping's optimize): the best pose and
-        its objective. The objective is the log-likelihood; with ``prior`` (a function of poses
-        (K, 3) giving log densities, e.g. the motion model's) it is loglik / ogain + prior, the
-        log of the proposal's target, so in directions the scan does not constrain (along a
-        single fence, on an open lawn) the match stays where odometry puts it instead of
-        drifting on noise."""
-
-        def objective(poses):
-            value = self.loglik(field, poses, points)
-            if prior is not None:
-                value = value / self.p.ogain + prior(poses)
-            return value
-
+        its log-likelihood."""
         best = np.asarray(pose, dtype=float)
-        best_l = objective(best[None])[0]
+        best_l = self.loglik(field, best[None], points)[0]
         steps = np.array([self.p.lstep, self.p.lstep, self.p.astep])
         refinements = 0
         for _ in range(_MAX_CLIMB_STEPS):
             candidates = best + _MOVES * steps
-            values = objective(candidates)
-            i = int(np.argmax(values))
-            if values[i] > best_l:
-                best, best_l = candidates[i], values[i]
+            loglik = self.loglik(field, candidates, points)
+            i = int(np.argmax(loglik))
+            if loglik[i] > best_l:
+                best, best_l = candidates[i], loglik[i]
                 best[2] = wrap(best[2])
             else:
                 refinements += 1

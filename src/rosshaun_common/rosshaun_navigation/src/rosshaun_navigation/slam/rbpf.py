@@ -133,9 +133,7 @@ class GridSlam:
                 self.stats.matches_rejected += 1
                 continue
             field = self.matcher.field(particle.map, predicted, scan.match_points)
-            matched, _ = self.matcher.optimize(
-                field, predicted, scan.match_points,
-                prior=lambda poses, prev=previous: self.motion.log_density(prev, odometry, poses))
+            matched, _ = self.matcher.optimize(field, predicted, scan.match_points)
             loglik, score, near = self.matcher.evaluate(field, matched[None], scan.match_points)
             if near[0] < self.p.minimumMatchedBeams or score[0] <= self.p.minimumScore:
                 particle.pose = predicted
