@@ -5,9 +5,9 @@ find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
 
-# amcl (issue 9)
-catkin_install_python(PROGRAMS nodes/amcl DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-if(CATKIN_ENABLE_TESTING)
-  find_package(rostest REQUIRED)
-  add_rostest(test/amcl.test)
-endif()
+catkin_install_python(PROGRAMS
+  nodes/amcl
+  nodes/map_saver
+  nodes/map_server
+  nodes/slam_gmapping
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

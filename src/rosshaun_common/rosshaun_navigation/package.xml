@@ -18,7 +18,8 @@
   <exec_depend>python3-pil</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
-  <!-- amcl (issue 9) -->
   <depend>tf2_ros</depend>
   <depend>std_srvs</depend>
+  <depend>diagnostic_msgs</depend>
+  <exec_depend>rosbash</exec_depend>
 </package>
