@@ -4,3 +4,6 @@ project(rosshaun_navigation)
 find_package(catkin REQUIRED)
 catkin_python_setup()
 catkin_package()
+
+# move_base
+catkin_install_python(PROGRAMS nodes/move_base DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,0 +1,366 @@
+"""Costmaps as costmap_2d builds them: a static layer from the map, obstacle marking and clearing
+by ray tracing, a proximity layer for the SRF02 cones and the bumper, and inflation.
+
+Costs are costmap_2d's: 0 free, 1..252 inflated, 253 inscribed (the robot's centre here means a
+collision), 254 lethal, 255 no information. ``costs[row, col]`` uses the same cell layout as
+:class:`rosshaun_navigation.occupancy.OccupancyMap` (row 0 at the origin's y).
+
+A global costmap takes the map's size and resolution; a rolling window (``rolling_window``) of
+``width`` x ``height`` metres follows the robot, keeping what its obstacle layers have seen as it
+moves. Obstacles clear when a ray or an SRF02 cone passes through free space again.
+"""
+import math
+from dataclasses import dataclass
+from typing import Optional, Sequence, Tuple
+
+import numpy as np
+from scipy import ndimage
+
+from ..occupancy import OccupancyMap
+from .params import CostmapParams
+
+FREE_SPACE = 0
+INSCRIBED = 253
+LETHAL = 254
+NO_INFORMATION = 255
+
+
+@dataclass(frozen=True)
+class Footprint:
+    """The robot outline in base_link (padded) and the radii the costmap and planners use."""
+
+    polygon: Tuple[Tuple[float, float], ...]
+    inscribed_radius: float
+    circumscribed_radius: float
+
+    @classmethod
+    def from_polygon(cls, polygon: Sequence[Tuple[float, float]], padding=0.0):
+        pts = np.asarray(polygon, dtype=float)
+        if pts.ndim != 2 or pts.shape[0] < 3 or pts.shape[1] != 2:
+            raise ValueError(f"footprint: expected at least three [x, y] points, got {polygon!r}")
+        if padding:
+            # Push each vertex away from the centroid (as costmap_2d's padFootprint does per axis).
+            pts = pts + np.sign(pts - pts.mean(axis=0)) * padding
+        edges = np.roll(pts, -1, axis=0) - pts
+        # Distance from base_link (0, 0) to each edge segment.
+        t = np.clip(-(pts * edges).sum(axis=1) / (edges * edges).sum(axis=1), 0.0, 1.0)
+        closest = pts + t[:, None] * edges
+        inscribed = float(np.hypot(closest[:, 0], closest[:, 1]).min())
+        circumscribed = float(np.hypot(pts[:, 0], pts[:, 1]).max())
+        return cls(tuple(map(tuple, pts.tolist())), inscribed, circumscribed)
+
+    @classmethod
+    def circle(cls, radius: float):
+        angles = np.linspace(0.0, 2.0 * math.pi, 16, endpoint=False)
+        polygon = tuple(zip((radius * np.cos(angles)).tolist(), (radius * np.sin(angles)).tolist()))
+        return cls(polygon, radius * math.cos(math.pi / 16), radius)
+
+    def sample_points(self, spacing: float, interior=False) -> np.ndarray:
+        """Points on the outline every ``spacing`` (and, with ``interior``, on a grid twice as
+        coarse inside it): what a collision check looks up."""
+        pts = np.asarray(self.polygon)
+        outline = []
+        for a, b in zip(pts, np.roll(pts, -1, axis=0)):
+            n = max(1, int(math.ceil(np.hypot(*(b - a)) / spacing)))
+            outline.append(a + (b - a) * np.arange(n)[:, None] / n)
+        outline = np.vstack(outline)
+        if not interior:
+            return outline
+        lo, hi = pts.min(axis=0), pts.max(axis=0)
+        gx, gy = np.meshgrid(np.arange(lo[0], hi[0], 2 * spacing), np.arange(lo[1], hi[1], 2 * spacing))
+        grid = np.column_stack([gx.ravel(), gy.ravel()])
+        inside = _points_in_polygon(grid, pts)
+        return np.vstack([outline, grid[inside]])
+
+
+def _points_in_polygon(points, polygon):
+    x, y = points[:, 0], points[:, 1]
+    inside = np.zeros(len(points), dtype=bool)
+    for (x1, y1), (x2, y2) in zip(polygon, np.roll(polygon, -1, axis=0)):
+        crosses = (y1 > y) != (y2 > y)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xint = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
+        inside ^= crosses & (x < xint)
+    return inside
+
+
+def inflation_cost(distance, inscribed_radius, cost_scaling_factor):
+    """costmap_2d's inflation cost for a cell ``distance`` metres from the nearest obstacle cell:
+    254 on it, 253 within the inscribed radius, then 252 * exp(-factor * (d - inscribed))."""
+    d = np.asarray(distance, dtype=float)
+    cost = np.floor((INSCRIBED - 1) * np.exp(-cost_scaling_factor * (d - inscribed_radius)))
+    cost = np.where(d <= inscribed_radius, INSCRIBED, cost)
+    cost = np.where(d == 0.0, LETHAL, cost)
+    return cost.astype(np.uint8) if cost.ndim else int(cost)
+
+
+def inflate(costs: np.ndarray, resolution, inscribed_radius, inflation_radius, cost_scaling_factor,
+            distance=None):
+    """Inflate the lethal cells of ``costs`` (uint8). Cells keep the higher of their own and the
+    inflated cost; unknown cells are overwritten only from INSCRIBED up, as costmap_2d does.
+    ``distance``: the cells' distance to the nearest lethal cell, if already computed."""
+    lethal = costs == LETHAL
+    out = costs.copy()
+    if not lethal.any():
+        return out
+    if distance is None:
+        distance = ndimage.distance_transform_edt(~lethal, sampling=resolution)
+    near = distance <= inflation_radius + 1e-9
+    inflated = np.zeros_like(costs)
+    inflated[near] = inflation_cost(distance[near], inscribed_radius, cost_scaling_factor)
+    unknown = costs == NO_INFORMATION
+    out = np.where(unknown, np.where(inflated >= INSCRIBED, inflated, out), np.maximum(out, inflated))
+    return out.astype(np.uint8)
+
+
+class Costmap:
+    """One costmap (global or rolling window). Not thread safe: the node holds a lock."""
+
+    def __init__(self, params: CostmapParams, footprint: Footprint, static_map: Optional[OccupancyMap] = None):
+        self.params = params
+        self.footprint = footprint
+        self._map = None
+        if params.rolling_window:
+            self.resolution = params.resolution
+            self.width = int(round(params.width / self.resolution))
+            self.height = int(round(params.height / self.resolution))
+            self.origin = (-params.width / 2.0, -params.height / 2.0)
+            self._allocate()
+            if static_map is not None and params.static_map:
+                self._map = static_map
+                self._fill_static_window()
+        else:
+            if static_map is None:
+                raise ValueError("a costmap that is not a rolling window needs the map")
+            self.set_static_map(static_map)
+        self._footprint_points = footprint.sample_points(self.resolution * 0.7, interior=True)
+        self.update()
+
+    # --- geometry --------------------------------------------------------------------------------
+    def _allocate(self):
+        shape = (self.height, self.width)
+        self.static = np.full(shape, NO_INFORMATION if self.params.track_unknown_space else FREE_SPACE, np.uint8)
+        self.obstacles = np.zeros(shape, np.uint8)
+        self.proximity = np.zeros(shape, np.uint8)
+        self.seen = np.zeros(shape, bool)
+        self.costs = self.static.copy()
+
+    def set_static_map(self, grid: OccupancyMap):
+        """(Re)load the static layer; a global costmap takes the map's geometry (layers reset)."""
+        if grid.origin[2] != 0.0:
+            raise ValueError("costmap: maps with a rotated origin are not supported")
+        self._map = grid
+        if self.params.rolling_window:
+            self._fill_static_window()
+            return
+        self.resolution = grid.resolution
+        self.width, self.height = grid.width, grid.height
+        self.origin = (grid.origin[0], grid.origin[1])
+        self._allocate()
+        if self.params.static_map:
+            self.static = self._static_costs(grid.data)
+
+    def _static_costs(self, occupancy):
+        unknown_value = NO_INFORMATION if self.params.track_unknown_space else FREE_SPACE
+        costs = np.where(occupancy < 0, unknown_value, FREE_SPACE).astype(np.uint8)
+        costs[occupancy >= self.params.lethal_cost_threshold] = LETHAL
+        return costs
+
+    def _fill_static_window(self):
+        rows, cols = np.mgrid[0:self.height, 0:self.width]
+        xs = self.origin[0] + (cols + 0.5) * self.resolution
+        ys = self.origin[1] + (rows + 0.5) * self.resolution
+        mc, mr = self._map.world_to_cell(xs, ys)
+        inside = self._map.in_bounds(mc, mr)
+        occupancy = np.full(xs.shape, -1, np.int16)
+        occupancy[inside] = self._map.data[mr[inside], mc[inside]]
+        self.static = self._static_costs(occupancy)
+
+    def world_to_cell(self, x, y):
+        col = np.floor((np.asarray(x, float) - self.origin[0]) / self.resolution).astype(int)
+        row = np.floor((np.asarray(y, float) - self.origin[1]) / self.resolution).astype(int)
+        return col, row
+
+    def cell_to_world(self, col, row):
+        return (self.origin[0] + (np.asarray(col) + 0.5) * self.resolution,
+                self.origin[1] + (np.asarray(row) + 0.5) * self.resolution)
+
+    def in_bounds(self, col, row):
+        return (col >= 0) & (col < self.width) & (row >= 0) & (row < self.height)
+
+    def update_origin(self, robot_x, robot_y):
+        """Rolling window: centre on the robot (snapped to whole cells), keeping what overlaps."""
+        if not self.params.rolling_window:
+            return
+        res = self.resolution
+        new_origin = (math.floor(robot_x / res + 1e-9) * res - self.width // 2 * res,
+                      math.floor(robot_y / res + 1e-9) * res - self.height // 2 * res)
+        dc = int(round((new_origin[0] - self.origin[0]) / res))
+        dr = int(round((new_origin[1] - self.origin[1]) / res))
+        if dc == 0 and dr == 0:
+            return
+        for name, fill in (("obstacles", 0), ("proximity", 0), ("seen", False)):
+            setattr(self, name, _shift(getattr(self, name), dr, dc, fill))
+        self.origin = new_origin
+        if self._map is not None:
+            self._fill_static_window()
+        else:
+            self.static = np.full_like(self.static, NO_INFORMATION if self.params.track_unknown_space else FREE_SPACE)
+
+    # --- sensors ---------------------------------------------------------------------------------
+    def _ray_cells(self, ox, oy, angles, lengths):
+        """Cells along rays from (ox, oy) up to (not including) ``lengths``; flat (rows, cols)."""
+        step = self.resolution / 2.0
+        n = int(math.ceil(float(np.max(lengths, initial=0.0)) / step))
+        if n == 0:
+            return np.empty(0, int), np.empty(0, int)
+        t = np.arange(n) * step
+        keep = t[None, :] < (lengths[:, None] - step)
+        xs = ox + np.cos(angles)[:, None] * t[None, :]
+        ys = oy + np.sin(angles)[:, None] * t[None, :]
+        col, row = self.world_to_cell(xs[keep], ys[keep])
+        inside = self.in_bounds(col, row)
+        return row[inside], col[inside]
+
+    def mark_and_clear_scan(self, ox, oy, angles, ranges, range_min, range_max):
+        """Ray-trace a scan taken at (ox, oy): clear along each ray, then mark the hits.
+        ``angles`` are the rays' directions in this costmap's frame; rays with no return (inf or
+        >= range_max) clear out to raytrace_range."""
+        angles = np.asarray(angles, float)
+        ranges = np.asarray(ranges, float)
+        valid = np.isfinite(ranges) & (ranges >= range_min) & (ranges < range_max)
+        no_return = (np.isposinf(ranges) | (ranges >= range_max)) & ~np.isnan(ranges)
+        clear_len = np.where(valid, np.minimum(ranges, self.params.raytrace_range), 0.0)
+        clear_len = np.where(no_return, min(self.params.raytrace_range, range_max), clear_len)
+        rows, cols = self._ray_cells(ox, oy, angles, clear_len)
+        self.obstacles[rows, cols] = FREE_SPACE
+        self.seen[rows, cols] = True
+        hit = valid & (ranges <= self.params.obstacle_range)
+        hx = ox + np.cos(angles[hit]) * ranges[hit]
+        hy = oy + np.sin(angles[hit]) * ranges[hit]
+        col, row = self.world_to_cell(hx, hy)
+        inside = self.in_bounds(col, row)
+        self.obstacles[row[inside], col[inside]] = LETHAL
+        self.seen[row[inside], col[inside]] = True
+
+    def mark_and_clear_range(self, ox, oy, yaw, field_of_view, distance, min_range, max_range):
+        """An SRF02 cone from (ox, oy) looking along ``yaw``: clear the proximity layer inside the
+        cone up to the echo (or range_clear_range), and mark the arc at an echo within
+        range_obstacle_range. +inf or >= max_range means no echo; -inf (too close) marks at min_range."""
+        if math.isnan(distance):
+            return
+        if distance == -math.inf:
+            distance = min_range
+        echo = min_range <= distance < max_range
+        clear_to = min(distance if echo else max_range, self.params.range_clear_range)
+        spread = np.linspace(-field_of_view / 2.0, field_of_view / 2.0,
+                             max(3, int(math.ceil(field_of_view * max(clear_to, distance if echo else 0.0)
+                                                  / (self.resolution / 2.0))) + 1))
+        angles = yaw + spread
+        rows, cols = self._ray_cells(ox, oy, angles, np.full(len(angles), clear_to))
+        self.proximity[rows, cols] = FREE_SPACE
+        if echo and distance <= self.params.range_obstacle_range:
+            col, row = self.world_to_cell(ox + np.cos(angles) * distance, oy + np.sin(angles) * distance)
+            inside = self.in_bounds(col, row)
+            self.proximity[row[inside], col[inside]] = LETHAL
+
+    def mark_points(self, xs, ys):
+        """Mark world points as lethal in the proximity layer (the bumper bar on contact)."""
+        col, row = self.world_to_cell(xs, ys)
+        inside = self.in_bounds(col, row)
+        self.proximity[row[inside], col[inside]] = LETHAL
+
+    def clear_obstacles(self, around: Optional[Tuple[float, float]] = None, keep_within: float = 0.0):
+        """Reset the obstacle and proximity layers; with ``around``, only cells farther than
+        ``keep_within`` from that point (move_base's conservative reset)."""
+        if around is None:
+            mask = np.ones(self.obstacles.shape, bool)
+        else:
+            rows, cols = np.mgrid[0:self.height, 0:self.width]
+            xs, ys = self.cell_to_world(cols, rows)
+            mask = np.hypot(xs - around[0], ys - around[1]) > keep_within
+        self.obstacles[mask] = FREE_SPACE
+        self.proximity[mask] = FREE_SPACE
+        self.seen[mask] = False
+
+    # --- costs -----------------------------------------------------------------------------------
+    def update(self):
+        """Combine the layers (maximum) and inflate: refresh ``costs``."""
+        combined = self.static.copy()
+        if self.params.track_unknown_space:
+            combined[(combined == NO_INFORMATION) & self.seen] = FREE_SPACE
+        layered = np.maximum(self.obstacles, self.proximity)
+        combined = np.where(combined == NO_INFORMATION, np.where(layered == LETHAL, LETHAL, combined),
+                            np.maximum(combined, layered)).astype(np.uint8)
+        p = self.params
+        lethal = combined == LETHAL
+        if lethal.any():
+            self.distance = ndimage.distance_transform_edt(~lethal, sampling=self.resolution)
+        else:
+            self.distance = np.full(combined.shape, np.inf)
+        self.costs = inflate(combined, self.resolution, self.footprint.inscribed_radius, p.inflation_radius,
+                             p.cost_scaling_factor, self.distance)
+        return self.costs
+
+    def static_only(self) -> "Costmap":
+        """A copy holding only the static layer (what no obstacle clearing can change)."""
+        clone = object.__new__(Costmap)
+        clone.__dict__.update(self.__dict__)
+        clone.obstacles = np.zeros_like(self.obstacles)
+        clone.proximity = np.zeros_like(self.proximity)
+        clone.seen = np.zeros_like(self.seen)
+        clone.update()
+        return clone
+
+    def cost_at(self, xs, ys):
+        """Costs at world points; points outside the costmap read NO_INFORMATION."""
+        col, row = self.world_to_cell(xs, ys)
+        inside = self.in_bounds(col, row)
+        out = np.full(np.shape(col), NO_INFORMATION, np.uint8)
+        out[inside] = self.costs[row[inside], col[inside]]
+        return out
+
+    def footprint_collides(self, poses) -> np.ndarray:
+        """Whether the footprint at each pose (N x 3: x, y, yaw) covers a lethal cell."""
+        poses = np.asarray(poses, float).reshape(-1, 3)
+        # Only poses within the circumscribed radius of a lethal cell need the full check.
+        col, row = self.world_to_cell(poses[:, 0], poses[:, 1])
+        inside = self.in_bounds(col, row)
+        clearance = np.zeros(len(poses))
+        clearance[inside] = self.distance[row[inside], col[inside]]
+        near = clearance <= self.footprint.circumscribed_radius + self.resolution
+        result = np.zeros(len(poses), bool)
+        if near.any():
+            result[near] = self._footprint_hits(poses[near])
+        return result
+
+    def _footprint_hits(self, poses):
+        pts = self._footprint_points
+        c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]
+        xs = poses[:, 0:1] + c * pts[None, :, 0] - s * pts[None, :, 1]
+        ys = poses[:, 1:2] + s * pts[None, :, 0] + c * pts[None, :, 1]
+        return (self.cost_at(xs, ys) == LETHAL).any(axis=1)
+
+    def to_occupancy_map(self, frame_id="map") -> OccupancyMap:
+        """The costs as an OccupancyGrid's values, translated as costmap_2d publishes them."""
+        costs = self.costs.astype(np.int16)
+        data = np.rint(costs * 98.0 / 252.0 + 1.0).astype(np.int16)
+        data[costs == FREE_SPACE] = 0
+        data[costs == INSCRIBED] = 99
+        data[costs == LETHAL] = 100
+        data[costs == NO_INFORMATION] = -1
+        return OccupancyMap(data.astype(np.int8), self.resolution, (self.origin[0], self.origin[1], 0.0), frame_id)
+
+
+def _shift(array, dr, dc, fill):
+    """Contents of ``array`` seen from an origin moved by (dr, dc) cells."""
+    out = np.full_like(array, fill)
+    h, w = array.shape
+    if abs(dr) >= h or abs(dc) >= w:
+        return out
+    src_r = slice(max(dr, 0), h + min(dr, 0))
+    dst_r = slice(max(-dr, 0), h + min(-dr, 0))
+    src_c = slice(max(dc, 0), w + min(dc, 0))
+    dst_c = slice(max(-dc, 0), w + min(-dc, 0))
+    out[dst_r, dst_c] = array[src_r, src_c]
+    return out

@@ -1,0 +1,224 @@
+"""Dynamic window local planner for a differential drive (dwa_local_planner's scoring).
+
+Each cycle samples (v, w) pairs reachable within one control period under acc_lim_x /
+acc_lim_theta and the wheels' speed limit, simulates each for sim_time, drops those whose
+footprint meets a lethal cell, and scores the rest as dwa_local_planner does (lengths in cells):
+
+    path_distance_bias * (distance of the end point and of the forward point from the plan)
+  + goal_distance_bias * (distance of the end point and of the forward point from the local goal)
+  + occdist_scale      * (highest cost under the trajectory's centre line)
+
+Distances to the plan are measured to the plan's segments, not to cells, so a straight lane is
+followed to millimetres rather than to half a cell. A heading error to the plan above
+``max_heading_error`` is first turned away in place; inside xy_goal_tolerance the planner only
+turns to the goal's yaw (latched with latch_xy_goal_tolerance), slowing as the error shrinks so
+it does not rock back and forth about the goal yaw.
+"""
+import math
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from .costmap import INSCRIBED, NO_INFORMATION, Costmap
+from .params import LocalPlannerParams
+
+
+@dataclass(frozen=True)
+class Command:
+    v: float                       # m/s
+    w: float                       # rad/s
+    trajectory: np.ndarray         # K x 3 poses the command is expected to drive (the local plan)
+
+
+@dataclass(frozen=True)
+class ControlResult:
+    command: Optional[Command]     # None: no safe command found (every trajectory collides)
+    goal_reached: bool = False
+    reason: str = ""
+
+
+def wrap(angle):
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def distance_to_polyline(points, polyline):
+    """Distance of each of ``points`` (N x 2) from the polyline (M x 2, M >= 1)."""
+    points = np.asarray(points, float).reshape(-1, 2)
+    if len(polyline) == 1:
+        return np.hypot(*(points - polyline[0]).T)
+    a, b = polyline[:-1], polyline[1:]
+    ab = b - a
+    denom = np.maximum((ab * ab).sum(axis=1), 1e-12)
+    ap = points[:, None, :] - a[None, :, :]
+    t = np.clip((ap * ab[None]).sum(axis=2) / denom[None], 0.0, 1.0)
+    nearest = a[None] + t[..., None] * ab[None]
+    return np.hypot(*(points[:, None, :] - nearest).transpose(2, 0, 1)).min(axis=1)
+
+
+class DwaPlanner:
+    def __init__(self, params: LocalPlannerParams, max_wheel_speed: float, wheel_separation: float,
+                 control_period: float):
+        """``max_wheel_speed`` is the wheels' top rim speed [m/s]: |v| + |w| * separation / 2 stays below it."""
+        self.params = params
+        self.max_wheel_speed = max_wheel_speed
+        self.half_track = wheel_separation / 2.0
+        self.control_period = control_period
+        self.plan = np.zeros((0, 3))
+        self._progress = 0
+        self._xy_latched = False
+
+    def set_plan(self, poses):
+        """A new global plan (N x 3 in the local costmap's frame); keeps the goal latch only if the
+        goal did not move."""
+        poses = np.asarray(poses, float).reshape(-1, 3)
+        same_goal = len(self.plan) and np.allclose(poses[-1], self.plan[-1])
+        self.plan = poses
+        self._progress = 0
+        if not same_goal:
+            self._xy_latched = False
+
+    def reset(self):
+        self.plan = np.zeros((0, 3))
+        self._progress = 0
+        self._xy_latched = False
+
+    # --- plan handling ---------------------------------------------------------------------------
+    def _local_segment(self, x, y):
+        """Plan points from the nearest ahead of the robot up to the lookahead, and the local goal."""
+        xy = self.plan[:, :2]
+        window = xy[self._progress:self._progress + 400]
+        d = np.hypot(window[:, 0] - x, window[:, 1] - y)
+        nearest = self._progress + int(np.argmin(d))
+        if self.params.prune_plan:
+            self._progress = nearest
+        seg = xy[nearest:]
+        steps = np.hypot(*np.diff(seg, axis=0).T)
+        along = np.concatenate([[0.0], np.cumsum(steps)])
+        end = int(np.searchsorted(along, self.params.lookahead_distance, side="right"))
+        local = seg[:max(end, 1) + 1] if end < len(seg) else seg
+        start = max(nearest - 1, 0)
+        return np.vstack([xy[start:nearest], local]), local[-1], end >= len(seg)
+
+    # --- control ---------------------------------------------------------------------------------
+    def compute(self, pose, velocity, costmap: Costmap) -> ControlResult:
+        """One control cycle from ``pose`` (x, y, yaw) and ``velocity`` (v, w) in the costmap frame."""
+        p = self.params
+        if not len(self.plan):
+            return ControlResult(None, reason="no plan")
+        x, y, yaw = pose
+        v0, w0 = velocity
+        gx, gy, gyaw = self.plan[-1]
+        goal_dist = math.hypot(gx - x, gy - y)
+        if goal_dist <= p.xy_goal_tolerance and p.latch_xy_goal_tolerance:
+            self._xy_latched = True
+        if goal_dist <= p.xy_goal_tolerance or self._xy_latched:
+            err = wrap(gyaw - yaw)
+            if abs(err) <= p.yaw_goal_tolerance:
+                if abs(v0) < 1e-3 and abs(w0) < 1e-3:
+                    return ControlResult(Command(0.0, 0.0, np.array([pose])), goal_reached=True)
+                return ControlResult(self._stop(pose, velocity))
+            return self._turn_towards(pose, velocity, err, costmap)
+
+        path, local_goal, goal_in_window = self._local_segment(x, y)
+        heading = math.atan2(local_goal[1] - y, local_goal[0] - x)
+        if len(path) >= 2:
+            # Aim along the plan a little ahead rather than at the lookahead point.
+            ahead = path[min(len(path) - 1, 2 + int(0.3 / max(costmap.resolution, 1e-3)))]
+            if math.hypot(ahead[0] - x, ahead[1] - y) > 0.05:
+                heading = math.atan2(ahead[1] - y, ahead[0] - x)
+        heading_error = wrap(heading - yaw)
+        if abs(heading_error) > p.max_heading_error and abs(v0) < 0.05:
+            return self._turn_towards(pose, velocity, heading_error, costmap)
+
+        vs, ws = self._window(v0, w0, goal_dist if goal_in_window else math.inf)
+        trajectories = self._simulate(pose, vs, ws)
+        collides = costmap.footprint_collides(trajectories.reshape(-1, 3)).reshape(trajectories.shape[:2]).any(axis=1)
+        centre_costs = costmap.cost_at(trajectories[..., 0], trajectories[..., 1])
+        unsafe = (centre_costs >= INSCRIBED) & (centre_costs != NO_INFORMATION)
+        # Turning on the spot is left to the explicit turns above: a window that only allows
+        # standing or turning here means the way along the plan is blocked.
+        moving = np.abs(vs) > 1e-6
+        valid = ~collides & ~unsafe.any(axis=1) & moving
+        if not valid.any():
+            return ControlResult(None, reason="every moving trajectory of the dynamic window collides")
+
+        res = costmap.resolution
+        end = trajectories[:, -1]
+        # Near the goal the forward point would overshoot it and reward standing still (dwa
+        # drops its alignment terms there too): shorten it to what is left of the plan.
+        forward = min(p.forward_point_distance, max(goal_dist - p.xy_goal_tolerance, 0.0) / 2.0) \
+            if goal_in_window else p.forward_point_distance
+        fwd = end[:, :2] + forward * np.column_stack([np.cos(end[:, 2]), np.sin(end[:, 2])])
+        path_cost = distance_to_polyline(end[:, :2], path) + distance_to_polyline(fwd, path)
+        goal_cost = np.hypot(*(end[:, :2] - local_goal).T) + np.hypot(*(fwd - local_goal).T)
+        occ = np.where(centre_costs == NO_INFORMATION, 0, centre_costs).max(axis=1)
+        score = (p.path_distance_bias * path_cost / res + p.goal_distance_bias * goal_cost / res
+                 + p.occdist_scale * occ)
+        score[~valid] = np.inf
+        best = int(np.argmin(score))
+        return ControlResult(Command(float(vs[best]), float(ws[best]), trajectories[best]))
+
+    def _window(self, v0, w0, dist_to_goal):
+        p = self.params
+        dt = self.control_period
+        v_hi = min(p.max_vel_x, v0 + p.acc_lim_x * dt)
+        v_lo = max(p.min_vel_x, v0 - p.acc_lim_x * dt)
+        # Brake in time for the goal: v <= sqrt(2 a d).
+        v_hi = min(v_hi, max(math.sqrt(2.0 * p.acc_lim_x * max(dist_to_goal, 0.0)), 0.05))
+        v_lo = min(v_lo, v_hi)
+        w_hi = min(p.max_vel_theta, w0 + p.acc_lim_theta * dt)
+        w_lo = max(-p.max_vel_theta, w0 - p.acc_lim_theta * dt)
+        if w_lo > w_hi:
+            w_lo = w_hi = max(-p.max_vel_theta, min(p.max_vel_theta, 0.0))
+        v_samples = np.unique(np.linspace(v_lo, v_hi, p.vx_samples)) if p.vx_samples > 1 else np.array([v_hi])
+        w_samples = np.linspace(w_lo, w_hi, p.vth_samples) if p.vth_samples > 1 else np.array([0.0])
+        if w_lo <= 0.0 <= w_hi:
+            w_samples = np.unique(np.append(w_samples, 0.0))
+        vv, ww = np.meshgrid(v_samples, w_samples, indexing="ij")
+        vv, ww = vv.ravel(), ww.ravel()
+        ok = np.abs(vv) + np.abs(ww) * self.half_track <= self.max_wheel_speed + 1e-9
+        if not ok.any():
+            ok = np.abs(vv) == np.abs(vv).min()
+        return vv[ok], ww[ok]
+
+    def _simulate(self, pose, vs, ws):
+        """Poses along each (v, w) for sim_time, every sim_granularity metres (or 0.1 rad)."""
+        p = self.params
+        reach = max(float(np.abs(vs).max()) * p.sim_time, 1e-6)
+        turn = float(np.abs(ws).max()) * p.sim_time
+        n = max(2, int(math.ceil(max(reach / p.sim_granularity, turn / 0.1))) + 1)
+        t = np.linspace(0.0, p.sim_time, n)[None, :]
+        x0, y0, th0 = pose
+        v, w = vs[:, None], ws[:, None]
+        th = th0 + w * t
+        straight = np.abs(w) < 1e-9
+        safe_w = np.where(straight, 1.0, w)
+        xs = np.where(straight, x0 + v * t * math.cos(th0), x0 + v / safe_w * (np.sin(th) - math.sin(th0)))
+        ys = np.where(straight, y0 + v * t * math.sin(th0), y0 - v / safe_w * (np.cos(th) - math.cos(th0)))
+        return np.stack([xs, ys, th], axis=2)
+
+    def _stop(self, pose, velocity):
+        v0, w0 = velocity
+        dt, p = self.control_period, self.params
+        v = math.copysign(max(abs(v0) - p.acc_lim_x * dt, 0.0), v0)
+        w = math.copysign(max(abs(w0) - p.acc_lim_theta * dt, 0.0), w0)
+        return Command(v, w, np.array([pose]))
+
+    def _turn_towards(self, pose, velocity, error, costmap: Costmap) -> ControlResult:
+        """Turn in place towards ``error`` (rad): the speed that still stops in time, at least
+        min_in_place_vel_theta, within the acceleration limit."""
+        p = self.params
+        v0, w0 = velocity
+        dt = self.control_period
+        w_stop = math.sqrt(2.0 * p.acc_lim_theta * 0.8 * abs(error))
+        target = math.copysign(max(min(p.max_vel_theta, w_stop, abs(error) / dt), min(p.min_in_place_vel_theta,
+                                                                                     abs(error) / dt)), error)
+        w = max(w0 - p.acc_lim_theta * dt, min(w0 + p.acc_lim_theta * dt, target))
+        v = math.copysign(max(abs(v0) - p.acc_lim_x * dt, 0.0), v0)
+        x, y, yaw = pose
+        steps = np.linspace(0.0, min(abs(error), math.pi / 2), 8)
+        sweep = np.column_stack([np.full(8, x), np.full(8, y), yaw + math.copysign(1.0, error) * steps])
+        if costmap.footprint_collides(sweep).any():
+            return ControlResult(None, reason="turning in place towards the plan would hit an obstacle")
+        return ControlResult(Command(v, w, sweep))

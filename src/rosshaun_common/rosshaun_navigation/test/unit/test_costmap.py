@@ -1,0 +1,182 @@
+"""Costmap layers and inflation (rosshaun_navigation.move_base.costmap)."""
+import math
+
+import numpy as np
+import pytest
+
+from rosshaun_navigation.move_base.costmap import (INSCRIBED, LETHAL, NO_INFORMATION, Costmap, Footprint,
+                                                   inflate, inflation_cost)
+from rosshaun_navigation.move_base.params import CostmapParams, footprint_from_dimensions
+from rosshaun_navigation.occupancy import OccupancyMap
+
+RES = 0.05
+
+
+def test_inflation_cost_matches_costmap_2d_formula():
+    # costmap_2d: 254 on the obstacle, 253 inside the inscribed radius, then
+    # floor(252 * exp(-factor * (d - inscribed))).
+    assert inflation_cost(0.0, 0.2, 10.0) == LETHAL
+    assert inflation_cost(0.2, 0.2, 10.0) == INSCRIBED
+    assert inflation_cost(0.3, 0.2, 10.0) == math.floor(252 * math.exp(-1.0))  # 92
+    assert inflation_cost(0.5, 0.2, 5.0) == math.floor(252 * math.exp(-1.5))   # 56
+
+
+def test_inflate_single_obstacle_values_by_distance():
+    costs = np.zeros((41, 41), np.uint8)
+    costs[20, 20] = LETHAL
+    out = inflate(costs, RES, inscribed_radius=0.2, inflation_radius=0.5, cost_scaling_factor=10.0)
+    assert out[20, 20] == LETHAL
+    assert out[20, 24] == INSCRIBED                          # 0.20 m
+    assert out[20, 26] == math.floor(252 * math.exp(-1.0))   # 0.30 m
+    assert out[23, 24] == math.floor(252 * math.exp(-10 * (0.25 - 0.2)))  # 3-4-5 cells: 0.25 m
+    assert out[20, 30] == math.floor(252 * math.exp(-3.0))   # 0.50 m, the inflation radius
+    assert out[20, 31] == 0                                  # beyond it
+    # Costs fall off monotonically along a row.
+    row = out[20, 20:31].astype(int)
+    assert np.all(np.diff(row) <= 0)
+
+
+def test_inflation_overwrites_unknown_only_from_inscribed():
+    costs = np.full((1, 20), NO_INFORMATION, np.uint8)
+    costs[0, 0] = LETHAL
+    out = inflate(costs, RES, 0.1, 0.5, 10.0)
+    assert list(out[0, :3]) == [LETHAL, INSCRIBED, INSCRIBED]
+    assert out[0, 4] == NO_INFORMATION  # 0.2 m: an inflated cost below INSCRIBED leaves unknown alone
+
+
+def test_footprint_radii_from_robot_dimensions():
+    fp = Footprint.from_polygon(footprint_from_dimensions(), padding=0.0)
+    xs = [p[0] for p in fp.polygon]
+    ys = [p[1] for p in fp.polygon]
+    assert max(xs) == pytest.approx(0.43)      # the bumper bar is the front
+    assert min(xs) == pytest.approx(0.10 - 0.31)
+    assert max(ys) == pytest.approx(0.23)
+    assert fp.inscribed_radius == pytest.approx(0.21)
+    assert fp.circumscribed_radius == pytest.approx(math.hypot(0.43, 0.23))
+
+
+def _open_field(width=80, height=80, origin=(-2.0, -2.0)):
+    return OccupancyMap.empty(width, height, RES, (origin[0], origin[1], 0.0), value=0)
+
+
+def _costmap(grid=None, **overrides):
+    params = CostmapParams(**overrides)
+    return Costmap(params, Footprint.circle(0.2), grid if grid is not None else _open_field())
+
+
+def test_static_layer_marks_map_obstacles_and_unknown():
+    grid = _open_field()
+    grid.data[40, 50] = 100
+    grid.data[10, 10] = -1
+    tracked = _costmap(grid, track_unknown_space=True)
+    assert tracked.cost_at(0.525, 0.025)[()] == LETHAL   # col 50, row 40
+    assert tracked.cost_at(-1.475, -1.475)[()] == NO_INFORMATION
+    untracked = _costmap(grid)
+    assert untracked.cost_at(-1.475, -1.475)[()] == 0
+
+
+def test_scan_marks_hits_and_clears_along_rays():
+    cm = _costmap()
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [1.0], 0.05, 5.0)
+    cm.update()
+    assert cm.cost_at(1.0, 0.0)[()] == LETHAL
+    # The obstacle moved away: a longer ray through the same cell clears it.
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [1.8], 0.05, 5.0)
+    cm.update()
+    assert cm.cost_at(1.0, 0.0)[()] == 0
+    assert cm.cost_at(1.8, 0.0)[()] == LETHAL
+
+
+def test_scan_beyond_obstacle_range_clears_but_does_not_mark():
+    cm = _costmap(obstacle_range=1.0, raytrace_range=1.8)
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [0.6], 0.05, 5.0)
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [1.5], 0.05, 5.0)  # hit too far to mark, but clears 0.6
+    cm.update()
+    assert cm.cost_at(0.6, 0.0)[()] == 0
+    assert cm.cost_at(1.5, 0.0)[()] == 0
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [0.6], 0.05, 5.0)
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [math.inf], 0.05, 5.0)  # no return clears to raytrace_range
+    cm.update()
+    assert cm.cost_at(0.6, 0.0)[()] == 0
+
+
+def test_static_obstacles_survive_clearing_rays():
+    grid = _open_field()
+    col, row = grid.world_to_cell(1.0, 0.0)
+    grid.data[row, col] = 100
+    cm = _costmap(grid)
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [math.inf], 0.05, 5.0)
+    cm.update()
+    assert cm.cost_at(1.0, 0.0)[()] == LETHAL
+
+
+def test_range_cone_marks_arc_and_clears_inside():
+    cm = _costmap(range_obstacle_range=1.0, range_clear_range=1.5)
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.8, 0.16, 6.0)
+    cm.update()
+    assert cm.cost_at(0.8, 0.0)[()] == LETHAL
+    assert cm.cost_at(0.8 * math.cos(0.2), 0.8 * math.sin(0.2))[()] == LETHAL  # inside the 15 deg half-cone
+    assert cm.cost_at(0.3, 0.0)[()] < INSCRIBED
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), math.inf, 0.16, 6.0)  # no echo: clears
+    cm.update()
+    assert cm.cost_at(0.8, 0.0)[()] == 0
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 1.3, 0.16, 6.0)  # echo beyond marking range
+    cm.update()
+    assert cm.cost_at(1.3, 0.0)[()] == 0
+
+
+def test_rolling_window_follows_robot_and_keeps_obstacles():
+    params = CostmapParams(rolling_window=True, width=2.0, height=2.0, static_map=False)
+    cm = Costmap(params, Footprint.circle(0.2))
+    cm.update_origin(0.0, 0.0)
+    cm.mark_points(np.array([0.525]), np.array([0.525]))
+    cm.update()
+    assert cm.cost_at(0.525, 0.525)[()] == LETHAL
+    cm.update_origin(0.6, 0.3)
+    cm.update()
+    assert cm.origin == pytest.approx((-0.4, -0.7))
+    assert cm.cost_at(0.525, 0.525)[()] == LETHAL           # kept, in its world position
+    assert cm.cost_at(-1.0, 0.0)[()] == NO_INFORMATION  # left the window
+    cm.update_origin(5.0, 5.0)
+    cm.update()
+    assert not (cm.costs == LETHAL).any()
+
+
+def test_rolling_window_reads_static_map_around_robot():
+    grid = _open_field(200, 200, (0.0, 0.0))
+    grid.data[100:102, 150:152] = 100   # around (7.5, 5.0)
+    params = CostmapParams(rolling_window=True, width=2.0, height=2.0)
+    cm = Costmap(params, Footprint.circle(0.2), grid)
+    cm.update_origin(1.0, 1.0)
+    cm.update()
+    assert not (cm.costs == LETHAL).any()
+    cm.update_origin(7.0, 5.0)
+    cm.update()
+    assert cm.cost_at(7.52, 5.02)[()] == LETHAL
+
+
+def test_conservative_clear_keeps_obstacles_near_robot():
+    cm = _costmap()
+    cm.mark_points(np.array([0.5, 1.5]), np.array([0.0, 0.0]))
+    cm.clear_obstacles(around=(0.0, 0.0), keep_within=1.0)
+    cm.update()
+    assert cm.cost_at(0.5, 0.0)[()] == LETHAL
+    assert cm.cost_at(1.5, 0.0)[()] == 0
+
+
+def test_footprint_collision_check():
+    cm = _costmap()
+    cm.mark_points(np.array([0.5]), np.array([0.0]))
+    cm.update()
+    assert cm.footprint_collides([[0.4, 0.0, 0.0]])[0]
+    assert not cm.footprint_collides([[-0.3, 0.0, 0.0]])[0]
+
+
+def test_published_values_follow_costmap_2d_translation():
+    cm = _costmap()
+    cm.mark_points(np.array([0.0]), np.array([0.0]))
+    cm.update()
+    grid = cm.to_occupancy_map()
+    values = set(np.unique(grid.data).tolist())
+    assert 100 in values and 99 in values and 0 in values
+    assert max(values) == 100 and min(values) >= 0

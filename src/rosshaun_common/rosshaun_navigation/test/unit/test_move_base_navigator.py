@@ -1,0 +1,190 @@
+"""move_base's state machine (move_base.navigator): goals reached, oscillation detection,
+recoveries, the bumper back-off and the reason in every abort. Ideal kinematics, synthetic maps."""
+import math
+
+import numpy as np
+import pytest
+
+from rosshaun_navigation.move_base.costmap import Costmap, Footprint
+from rosshaun_navigation.move_base.global_planner import GlobalPlanner
+from rosshaun_navigation.move_base.local_planner import DwaPlanner
+from rosshaun_navigation.move_base.navigator import GoalStatus, Navigator
+from rosshaun_navigation.move_base.params import (CostmapParams, LocalPlannerParams, MoveBaseParams, PlannerParams,
+                                                  footprint_from_dimensions)
+from rosshaun_navigation.move_base.recovery import OscillationDetector
+from rosshaun_navigation.occupancy import OccupancyMap
+
+DT = 0.1
+
+
+def test_oscillation_detector_needs_distance_within_timeout():
+    det = OscillationDetector(timeout=10.0, distance=0.5)
+    det.reset(0.0)
+    det.update(0.0, (0.0, 0.0, 0.0))
+    for i in range(1, 100):                     # rocking back and forth by 0.4 m for 9.9 s
+        det.update(i * 0.1, (0.4 * (i % 2), 0.0, i * 0.3))
+    assert not det.oscillating(9.9)
+    assert det.oscillating(10.1)
+    assert det.update(10.2, (0.6, 0.0, 0.0))    # then real progress resets it
+    assert not det.oscillating(15.0)
+    assert not OscillationDetector(timeout=0.0, distance=0.5).oscillating(1e9)   # 0 disables
+
+
+class World:
+    """A map, both costmaps, the navigator and an ideal differential drive."""
+
+    def __init__(self, occupancy, origin=(0.0, 0.0), **params):
+        grid = OccupancyMap(occupancy, 0.05, (origin[0], origin[1], 0.0))
+        fp = Footprint.from_polygon(footprint_from_dimensions(), 0.01)
+        self.global_costmap = Costmap(CostmapParams(), fp, grid)
+        self.local_costmap = Costmap(CostmapParams(rolling_window=True), fp, grid)
+        self.params = MoveBaseParams(**params)
+        controller = DwaPlanner(LocalPlannerParams(), 0.39, 0.42, DT)
+        self.log = []
+        self.nav = Navigator(self.params, self.global_costmap, self.local_costmap, GlobalPlanner(PlannerParams()),
+                             controller, fp, self.log.append)
+        self.now = 0.0
+        self.pose = np.zeros(3)
+        self.velocity = (0.0, 0.0)
+        self.moves = []
+
+    def run(self, seconds, on_step=None):
+        for _ in range(int(seconds / DT)):
+            self.local_costmap.update_origin(self.pose[0], self.pose[1])
+            self.local_costmap.update()
+            result = self.nav.step(self.now, tuple(self.pose), tuple(self.pose), self.velocity)
+            if result.status != GoalStatus.ACTIVE:
+                return result
+            v, w = result.v, result.w
+            self.moves.append((v, w))
+            self.pose += [v * math.cos(self.pose[2]) * DT, v * math.sin(self.pose[2]) * DT, w * DT]
+            self.velocity = (v, w)
+            self.now += DT
+            if on_step:
+                on_step(self)
+        return result
+
+
+def _open(width=120, height=80):
+    return np.zeros((height, width), np.int8)
+
+
+def test_goal_is_reached_and_reported():
+    world = World(_open())
+    world.pose[:] = (1.0, 1.0, 0.0)
+    world.nav.set_goal(0.0, (4.5, 2.5, math.pi / 2))
+    result = world.run(120)
+    assert result.status == GoalStatus.SUCCEEDED and result.text == "Goal reached."
+    assert math.hypot(world.pose[0] - 4.5, world.pose[1] - 2.5) <= LocalPlannerParams().xy_goal_tolerance
+    assert len(world.nav.global_plan) == 0
+
+
+def test_goal_off_the_map_aborts_after_planner_patience_without_recoveries():
+    world = World(_open(), planner_patience=2.0)
+    world.pose[:] = (1.0, 1.0, 0.0)
+    world.nav.set_goal(0.0, (40.0, 1.0, 0.0))
+    result = world.run(60)
+    assert result.status == GoalStatus.ABORTED
+    assert "off the global costmap" in result.text and "clearing sensed obstacles cannot help" in result.text
+    assert 2.0 < world.now <= 2.0 + 3 * DT
+    assert all(v == 0.0 and w == 0.0 for v, w in world.moves)
+
+
+def test_goal_cut_off_by_sensed_obstacles_runs_recoveries_then_aborts_with_reasons():
+    world = World(_open(), planner_patience=1.0, oscillation_timeout=0.0)
+    world.pose[:] = (1.0, 2.0, 0.0)
+    # A ring of sensed (not mapped) obstacles around the goal, farther than conservative_reset_dist.
+    angles = np.linspace(0, 2 * math.pi, 400)
+    for costmap in (world.global_costmap, world.local_costmap):
+        costmap.mark_points(5.0 + 0.6 * np.cos(angles), 2.0 + 0.6 * np.sin(angles))
+        costmap.update()
+    world.nav.set_goal(0.0, (5.0, 2.0, 0.0))
+    marks_again = []
+
+    def remark(w):   # the sensors see the ring again after every clearing
+        if w.global_costmap.cost_at(5.6, 2.0)[()] != 254:
+            marks_again.append(w.now)
+            for costmap in (w.global_costmap, w.local_costmap):
+                costmap.mark_points(5.0 + 0.6 * np.cos(angles), 2.0 + 0.6 * np.sin(angles))
+                costmap.update()
+
+    result = world.run(200, remark)
+    assert result.status == GoalStatus.ABORTED
+    assert "cannot be reached" in result.text and "even after every recovery behaviour" in result.text
+    for name in ("conservative_reset", "rotate_recovery", "aggressive_reset"):
+        assert name in result.text
+    assert "turned once in place" in result.text
+    assert marks_again  # the aggressive reset cleared the ring, and the planner still found no way
+
+
+def test_oscillation_triggers_recoveries():
+    world = World(_open(), oscillation_timeout=3.0, oscillation_distance=0.5, clearing_rotation_allowed=False,
+                  recovery_behavior_enabled=False)
+    world.pose[:] = (1.0, 2.0, 0.0)
+    world.nav.set_goal(0.0, (5.0, 2.0, 0.0))
+
+    def stuck(w):   # the wheels spin but the robot does not move (stuck in mud)
+        w.pose[:2] = (1.0, 2.0)
+
+    result = world.run(30, stuck)
+    assert result.status == GoalStatus.ABORTED
+    assert "oscillation" in result.text and "recovery behaviours are disabled" in result.text
+    assert 3.0 < world.now < 3.0 + 3 * DT
+
+
+def test_rotate_recovery_skipped_in_clutter():
+    occupancy = _open()
+    world = World(occupancy, planner_patience=0.5, oscillation_timeout=0.0)
+    world.pose[:] = (2.0, 2.0, 0.0)
+    # Clutter within the turning circle (behind the robot, beside it) and the goal sealed off.
+    pts_x = np.array([2.0 - 0.35, 2.0 + 0.1, 2.0 + 0.1])
+    pts_y = np.array([2.0, 2.0 + 0.36, 2.0 - 0.36])
+    ring = np.linspace(0, 2 * math.pi, 400)
+    for costmap in (world.global_costmap, world.local_costmap):
+        costmap.mark_points(pts_x, pts_y)
+        costmap.mark_points(5.0 + 0.6 * np.cos(ring), 2.0 + 0.6 * np.sin(ring))
+        costmap.update()
+    world.nav.set_goal(0.0, (5.0, 2.0, 0.0))
+
+    def remark(w):   # the sensors see everything again after each clearing
+        for costmap in (w.global_costmap, w.local_costmap):
+            costmap.mark_points(pts_x, pts_y)
+            costmap.mark_points(5.0 + 0.6 * np.cos(ring), 2.0 + 0.6 * np.sin(ring))
+            costmap.update()
+
+    result = world.run(60, remark)
+    assert result.status == GoalStatus.ABORTED
+    assert "skipped: an obstacle is within the turning circle" in result.text
+    assert all(w == 0.0 for _, w in world.moves)  # it never turned on the spot
+
+
+def test_bumper_contact_backs_off_marks_the_obstacle_and_goes_round():
+    world = World(_open(160, 80))
+    world.pose[:] = (1.0, 2.0, 0.0)
+    world.nav.set_goal(0.0, (6.5, 2.0, 0.0))
+    box = (3.5, 2.0)   # a low box no sensor sees: only the bumper finds it
+    hits = []
+
+    def bumper(w):
+        front = w.pose[:2] + 0.44 * np.array([math.cos(w.pose[2]), math.sin(w.pose[2])])
+        if np.abs(front - box).max() < 0.1 and not hits:
+            hits.append(w.pose.copy())
+            w.nav.bumper_contact()
+
+    result = world.run(200, bumper)
+    assert hits, "the robot never reached the box"
+    assert result.status == GoalStatus.SUCCEEDED
+    backed = [v for v, _ in world.moves if v < 0]
+    assert backed and min(backed) == pytest.approx(-MoveBaseParams().back_off_speed)
+    xs, ys = np.meshgrid(np.linspace(box[0] - 0.1, box[0] + 0.1, 9), np.linspace(box[1] - 0.1, box[1] + 0.1, 9))
+    assert (world.global_costmap.cost_at(xs, ys) == 254).any()   # the bumper's mark stays
+
+
+def test_cancel_stops_and_idles():
+    world = World(_open())
+    world.pose[:] = (1.0, 1.0, 0.0)
+    world.nav.set_goal(0.0, (4.0, 1.0, 0.0))
+    world.run(2)
+    world.nav.cancel()
+    result = world.nav.step(world.now, tuple(world.pose), tuple(world.pose), world.velocity)
+    assert result.status == GoalStatus.IDLE and (result.v, result.w) == (0.0, 0.0)

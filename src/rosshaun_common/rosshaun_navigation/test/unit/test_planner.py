@@ -1,0 +1,144 @@
+"""Global planner: optimality on small grids, tolerance, failures (move_base.global_planner)."""
+import heapq
+import math
+
+import numpy as np
+import pytest
+
+from rosshaun_navigation.move_base.costmap import INSCRIBED, LETHAL, Costmap, Footprint
+from rosshaun_navigation.move_base.global_planner import GlobalPlanner, PlanningError
+from rosshaun_navigation.move_base.params import CostmapParams, PlannerParams
+from rosshaun_navigation.occupancy import OccupancyMap
+
+RES = 0.1
+
+
+def _costmap(occupancy, inflation_radius=0.0, robot_radius=0.05):
+    grid = OccupancyMap(occupancy, RES, (0.0, 0.0, 0.0))
+    return Costmap(CostmapParams(inflation_radius=inflation_radius), Footprint.circle(robot_radius), grid)
+
+
+def _reference_dijkstra(costs, start, goal, neutral, factor):
+    """Plain heapq Dijkstra over the 8-connected grid with navfn-style step costs."""
+    h, w = costs.shape
+    dist = {start: 0.0}
+    queue = [(0.0, start)]
+    while queue:
+        d, (r, c) = heapq.heappop(queue)
+        if (r, c) == goal:
+            return d
+        if d > dist[(r, c)]:
+            continue
+        for dr in (-1, 0, 1):
+            for dc in (-1, 0, 1):
+                nr, nc = r + dr, c + dc
+                if (dr or dc) and 0 <= nr < h and 0 <= nc < w and costs[nr, nc] < INSCRIBED:
+                    nd = d + math.hypot(dr, dc) * (neutral + factor * costs[nr, nc])
+                    if nd < dist.get((nr, nc), math.inf):
+                        dist[(nr, nc)] = nd
+                        heapq.heappush(queue, (nd, (nr, nc)))
+    return math.inf
+
+
+def _length(poses):
+    return float(np.hypot(*np.diff(poses[:, :2], axis=0).T).sum())
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3, 4, 5])
+def test_plan_cost_equals_reference_dijkstra_on_random_grids(seed):
+    rng = np.random.default_rng(seed)
+    occupancy = np.where(rng.random((18, 22)) < 0.22, 100, 0).astype(np.int8)
+    occupancy[1, 1] = occupancy[16, 20] = 0
+    cm = _costmap(occupancy, inflation_radius=0.25)
+    params = PlannerParams(default_tolerance=0.0)
+    start, goal = cm.cell_to_world(1, 1), cm.cell_to_world(20, 16)
+    expected = _reference_dijkstra(cm.costs.astype(float), (1, 1), (16, 20), params.neutral_cost, params.cost_factor)
+    planner = GlobalPlanner(params)
+    if math.isinf(expected):
+        with pytest.raises(PlanningError):
+            planner.make_plan(cm, start, (goal[0], goal[1], 0.0))
+        return
+    plan = planner.make_plan(cm, start, (goal[0], goal[1], 0.0))
+    assert plan.cost == pytest.approx(expected)
+    # The straightened path never enters a cell the planner must not use.
+    assert (cm.cost_at(plan.poses[:, 0], plan.poses[:, 1]) < INSCRIBED).all()
+
+
+def test_open_grid_gives_the_straight_line():
+    cm = _costmap(np.zeros((40, 60), np.int8))
+    plan = GlobalPlanner(PlannerParams()).make_plan(cm, (0.52, 0.73), (5.31, 3.05, 0.4))
+    expected = math.hypot(5.31 - 0.52, 3.05 - 0.73)
+    assert _length(plan.poses) == pytest.approx(expected, rel=1e-6)
+    # Every pose lies on the line from start to goal.
+    direction = np.array([5.31 - 0.52, 3.05 - 0.73]) / expected
+    offsets = plan.poses[:, :2] - np.array([0.52, 0.73])
+    assert np.abs(offsets[:, 0] * direction[1] - offsets[:, 1] * direction[0]).max() < 1e-9
+    assert plan.poses[-1, 2] == pytest.approx(0.4)
+    assert np.hypot(*np.diff(plan.poses[:, :2], axis=0).T).max() <= RES + 1e-9
+
+
+def test_path_through_a_gap_is_near_the_geometric_shortest():
+    occupancy = np.zeros((40, 40), np.int8)
+    occupancy[:, 20] = 100
+    occupancy[30:33, 20] = 0          # a gap three cells wide, centred at y = 3.15 m
+    cm = _costmap(occupancy)
+    start, goal = (0.55, 0.55), (3.55, 0.55, 0.0)
+    plan = GlobalPlanner(PlannerParams()).make_plan(cm, start, goal)
+    gap = np.array([2.05, 3.15])
+    shortest = 2 * math.hypot(*(gap - np.array(start)))   # via the gap's centre
+    assert shortest * 0.97 < _length(plan.poses) < shortest * 1.05
+    crossing = plan.poses[np.argmin(np.abs(plan.poses[:, 0] - 2.05))]
+    assert 3.0 <= crossing[1] <= 3.3
+
+
+def test_plan_prefers_distance_from_obstacles_when_there_is_room():
+    occupancy = np.zeros((30, 60), np.int8)
+    occupancy[0:13, 30] = 100          # a wall from below up to y = 1.3 m, passable above
+    cm = _costmap(occupancy, inflation_radius=0.6, robot_radius=0.1)
+    plan = GlobalPlanner(PlannerParams()).make_plan(cm, (0.5, 0.5), (5.5, 0.5, 0.0))
+    crossing = plan.poses[np.argmin(np.abs(plan.poses[:, 0] - 3.05))]
+    assert crossing[1] > 1.3 + 0.2   # keeps clear of the wall's tip, not grazing it
+
+
+def test_goal_inside_obstacle_moves_to_nearest_free_cell_within_tolerance():
+    occupancy = np.zeros((30, 30), np.int8)
+    occupancy[10:20, 10:20] = 100
+    cm = _costmap(occupancy)
+    goal = (1.5, 1.5, 0.0)   # middle of the block, 0.5 m from its edge
+    with pytest.raises(PlanningError, match="is in an obstacle"):
+        GlobalPlanner(PlannerParams(default_tolerance=0.3)).make_plan(cm, (0.2, 0.2), goal)
+    plan = GlobalPlanner(PlannerParams(default_tolerance=0.8)).make_plan(cm, (0.2, 0.2), goal)
+    end = plan.poses[-1]
+    assert cm.cost_at(end[0], end[1])[()] < INSCRIBED
+    assert plan.goal_moved == pytest.approx(math.hypot(end[0] - 1.5, end[1] - 1.5))
+    assert 0.5 <= plan.goal_moved <= 0.8
+    # tolerance from GetPlan overrides the default
+    plan = GlobalPlanner(PlannerParams(default_tolerance=0.0)).make_plan(cm, (0.2, 0.2), goal, tolerance=0.8)
+    assert plan.goal_moved <= 0.8
+
+
+def test_enclosed_goal_cannot_be_reached():
+    occupancy = np.zeros((30, 30), np.int8)
+    occupancy[10, 10:21] = occupancy[20, 10:21] = 100
+    occupancy[10:21, 10] = occupancy[10:21, 20] = 100
+    cm = _costmap(occupancy)
+    with pytest.raises(PlanningError, match="cannot be reached"):
+        GlobalPlanner(PlannerParams(default_tolerance=0.2)).make_plan(cm, (0.2, 0.2), (1.55, 1.55, 0.0))
+
+
+def test_goal_off_the_map_is_a_static_failure():
+    cm = _costmap(np.zeros((10, 10), np.int8))
+    with pytest.raises(PlanningError, match="off the global costmap") as err:
+        GlobalPlanner(PlannerParams()).make_plan(cm, (0.2, 0.2), (5.0, 5.0, 0.0))
+    assert err.value.static
+
+
+def test_robot_in_inflated_zone_can_still_leave_it():
+    occupancy = np.zeros((30, 30), np.int8)
+    occupancy[:, 14] = 100
+    cm = _costmap(occupancy, inflation_radius=0.4, robot_radius=0.15)
+    start = (1.3, 1.5)   # 0.1 m from the wall, inside the inscribed radius
+    assert cm.cost_at(*start)[()] == INSCRIBED
+    plan = GlobalPlanner(PlannerParams()).make_plan(cm, start, (0.3, 1.5, 0.0))
+    assert plan.poses[-1, 0] == pytest.approx(0.3)
+    assert cm.cost_at(*start)[()] != LETHAL
