@@ -50,9 +50,9 @@ def test_footprint_radii_from_robot_dimensions():
     ys = [p[1] for p in fp.polygon]
     assert max(xs) == pytest.approx(0.43)      # the bumper bar is the front
     assert min(xs) == pytest.approx(0.10 - 0.31)
-    assert max(ys) == pytest.approx(0.23)
+    assert max(ys) == pytest.approx((0.42 + 0.05) / 2)   # the wheels stick out past the chassis
     assert fp.inscribed_radius == pytest.approx(0.21)
-    assert fp.circumscribed_radius == pytest.approx(math.hypot(0.43, 0.23))
+    assert fp.circumscribed_radius == pytest.approx(math.hypot(0.43, 0.235))
 
 
 def _open_field(width=80, height=80, origin=(-2.0, -2.0)):

@@ -113,6 +113,30 @@ def inflate(costs: np.ndarray, resolution, inscribed_radius, inflation_radius, c
     return out.astype(np.uint8)
 
 
+class EchoFilter:
+    """Passes an ultrasonic echo on only when the same sensor's last ``confirmations`` echoes
+    agree within ``window`` metres: random echoes off droplets or grass then mark nothing, while a
+    real obstacle answers every ping. Readings without an echo pass through (they only clear)."""
+
+    def __init__(self, confirmations=2, window=0.1):
+        self.confirmations = confirmations
+        self.window = window
+        self._recent = {}
+
+    def filter(self, sensor, distance, max_range):
+        """The distance to use for ``sensor``'s reading: itself, or +inf (no echo) if unconfirmed."""
+        echo = math.isfinite(distance) and distance < max_range or distance == -math.inf
+        if not echo:
+            self._recent[sensor] = []
+            return distance
+        recent = (self._recent.get(sensor, []) + [distance])[-self.confirmations:]
+        self._recent[sensor] = recent
+        finite = [max(d, 0.0) for d in recent]
+        if len(recent) >= self.confirmations and max(finite) - min(finite) <= self.window:
+            return distance
+        return math.inf
+
+
 class Costmap:
     """One costmap (global or rolling window). Not thread safe: the node holds a lock."""
 

@@ -151,10 +151,17 @@ class DwaPlanner:
             if goal_in_window else p.forward_point_distance
         fwd = end[:, :2] + forward * np.column_stack([np.cos(end[:, 2]), np.sin(end[:, 2])])
         path_cost = distance_to_polyline(end[:, :2], path) + distance_to_polyline(fwd, path)
-        goal_cost = np.hypot(*(end[:, :2] - local_goal).T) + np.hypot(*(fwd - local_goal).T)
+        if goal_in_window:
+            # The final goal: score the trajectory's closest approach, not its end, so the robot
+            # does not creep towards the goal at the speed that ends sim_time exactly on it (the
+            # braking limit in the window keeps it from overshooting).
+            approach = np.hypot(trajectories[..., 0] - local_goal[0], trajectories[..., 1] - local_goal[1]).min(axis=1)
+            goal_cost = 2.0 * approach
+        else:
+            goal_cost = np.hypot(*(end[:, :2] - local_goal).T) + np.hypot(*(fwd - local_goal).T)
         occ = np.where(centre_costs == NO_INFORMATION, 0, centre_costs).max(axis=1)
         score = (p.path_distance_bias * path_cost / res + p.goal_distance_bias * goal_cost / res
-                 + p.occdist_scale * occ)
+                 + p.occdist_scale * occ - 1e-3 * vs)   # the last term: of equals, the faster
         score[~valid] = np.inf
         best = int(np.argmin(score))
         return ControlResult(Command(float(vs[best]), float(ws[best]), trajectories[best]))

@@ -110,6 +110,8 @@ class CostmapParams:
     footprint_padding: float = 0.01           # m added around the footprint
     range_obstacle_range: float = 1.0         # m; SRF02 echoes up to this range are marked
     range_clear_range: float = 1.5            # m; SRF02 cones clear free space up to this range (or the echo)
+    range_confirmations: int = 2              # consecutive SRF02 echoes within range_confirm_window before marking
+    range_confirm_window: float = 0.1         # m; how close those echoes must agree (droplet echoes do not)
     update_frequency: float = 5.0             # Hz; rate the costmap is re-inflated and published
     publish_frequency: float = 1.0            # Hz; rate the costmap is published for rviz
 
@@ -120,7 +122,8 @@ class CostmapParams:
             "lethal_cost_threshold": (lambda v: 1 <= v <= 100, "must be in 1..100"),
             "obstacle_range": _NONNEG, "raytrace_range": _NONNEG, "inflation_radius": _NONNEG,
             "cost_scaling_factor": _NONNEG, "robot_radius": _NONNEG, "footprint_padding": _NONNEG,
-            "range_obstacle_range": _NONNEG, "range_clear_range": _NONNEG,
+            "range_obstacle_range": _NONNEG, "range_clear_range": _NONNEG, "range_confirm_window": _NONNEG,
+            "range_confirmations": (lambda v: v >= 1, "must be >= 1"),
             "update_frequency": _POS, "publish_frequency": _NONNEG,
         })
 
@@ -187,10 +190,11 @@ class LocalPlannerParams:
 
 
 def footprint_from_dimensions(dims: Optional[RobotDimensions] = None) -> Tuple[Tuple[float, float], ...]:
-    """The robot's outline in base_link: the chassis box, reaching forward to the bumper bar."""
+    """The robot's outline in base_link: the chassis box, reaching forward to the bumper bar and
+    out to the wheels' outer faces."""
     dims = dims or load_dimensions()
-    c = dims.chassis
+    c, d = dims.chassis, dims.drive
     rear = c.x - c.length / 2.0
     front = max(c.x + c.length / 2.0, dims.bumper.x)
-    half = c.width / 2.0
+    half = max(c.width / 2.0, (d.wheel_separation + d.wheel_width) / 2.0, dims.bumper.width / 2.0)
     return ((front, half), (front, -half), (rear, -half), (rear, half))
