@@ -61,22 +61,21 @@ _POS = (lambda v: v > 0, "must be > 0")
 class MoveBaseParams:
     """move_base's own parameters (http://wiki.ros.org/move_base)."""
 
-    planner_frequency: float = 1.0            # Hz; re-plan rate while driving, 0 = only on a new goal or a blocked plan
+    planner_frequency: float = 1.0            # Hz; rate the plan is checked against the costmap (re-planned if blocked); 0 = only when the controller fails
     controller_frequency: float = 10.0        # Hz; control loop rate
     planner_patience: float = 5.0             # s without a valid plan before recoveries start
     controller_patience: float = 5.0          # s without a valid velocity command before recoveries start
     oscillation_timeout: float = 15.0         # s to move oscillation_distance before recoveries start; 0 disables
-    oscillation_distance: float = 0.3         # m the robot must move (or 1/3 of it in yaw, rad) to count as progress
+    oscillation_distance: float = 0.3         # m the robot must move to count as progress (turning in place is none)
     recovery_behavior_enabled: bool = True    # run recoveries; if false, abort when patience runs out
     clearing_rotation_allowed: bool = True    # allow the rotate-in-place recoveries
     conservative_reset_dist: float = 3.0      # m; the first recovery clears obstacles farther than this
     shutdown_costmaps: bool = False           # stop costmap updates while there is no goal
-    max_planning_retries: int = -1            # planning attempts before recoveries; -1 = use planner_patience only
     back_off_distance: float = 0.25           # m driven backwards after a bumper contact
     back_off_speed: float = 0.08              # m/s for the back-off
-    rotation_speed: float = 0.6               # rad/s for the rotate recovery (also capped by max_vel_theta)
-    global_frame: str = "map"                 # frame of the global costmap and the plans
-    robot_base_frame: str = "base_link"
+    rotation_speed: float = 0.6               # rad/s for the rotate recovery
+    global_frame: str = "map"                 # frame of the global costmap, the goals and the plans
+    robot_base_frame: str = "base_link"       # the robot's frame (TF)
 
     @classmethod
     def from_params(cls, get, prefix="~"):
@@ -85,7 +84,6 @@ class MoveBaseParams:
             "controller_patience": _NONNEG, "oscillation_timeout": _NONNEG, "oscillation_distance": _NONNEG,
             "conservative_reset_dist": _NONNEG, "back_off_distance": _NONNEG, "back_off_speed": _POS,
             "rotation_speed": _POS,
-            "max_planning_retries": (lambda v: v >= -1, "must be >= -1"),
         })
 
 
@@ -93,8 +91,8 @@ class MoveBaseParams:
 class CostmapParams:
     """costmap_2d parameters (flat, pre-layer names; http://wiki.ros.org/costmap_2d)."""
 
-    global_frame: str = "map"
-    robot_base_frame: str = "base_link"
+    global_frame: str = "map"                 # the costmap's frame (the local one may use odom)
+    robot_base_frame: str = "base_link"       # the robot's frame (TF)
     rolling_window: bool = False              # true: a window of width x height centred on the robot
     width: float = 4.0                        # m; rolling window only (a static costmap takes the map's size)
     height: float = 4.0                       # m
@@ -142,7 +140,6 @@ class PlannerParams:
     allow_unknown: bool = True                # plan through NO_INFORMATION cells
     neutral_cost: float = 50.0                # cost of a free cell step (navfn's COST_NEUTRAL)
     cost_factor: float = 0.8                  # weight of the inflated cost per step (navfn's COST_FACTOR)
-    visualize_potential: bool = False         # unused; kept so navfn configurations load
 
     @classmethod
     def from_params(cls, get, prefix="~NavfnROS/"):
