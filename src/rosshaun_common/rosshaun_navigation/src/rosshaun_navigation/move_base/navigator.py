@@ -110,6 +110,7 @@ class Navigator:
         self._last_plan_time = -math.inf
         self._plan_error = ""
         self._plan_error_static = False
+        self._plan_failed = False
 
     # --- goals -----------------------------------------------------------------------------------
     def set_goal(self, now, pose):
@@ -120,6 +121,7 @@ class Navigator:
         self.text = ""
         self._recovery = None
         self._last_plan_time = -math.inf
+        self._plan_failed = False
         self.controller.reset()
         self.oscillation.reset(now)
 
@@ -169,13 +171,17 @@ class Navigator:
             return self._step_recovery(now, local_pose)
 
         replanned = False
-        due = self.params.planner_frequency > 0 and now - self._last_plan_time >= 1.0 / self.params.planner_frequency
+        period = 1.0 / self.params.planner_frequency if self.params.planner_frequency > 0 else 0.0
+        due = period > 0 and now - self._last_plan_time >= period
+        retry_due = not self._plan_failed or now - self._last_plan_time >= period
         if due and self.state == State.CONTROLLING and self._plan_still_clear(global_pose):
             # Keep a plan that is still free: re-planning from wherever the robot has drifted to
             # would move the lane with it, and the local planner could never pull back onto it.
             self._last_plan_time = now
             goal.last_valid_plan = now
-        elif self.state == State.PLANNING or due:
+        elif (self.state == State.PLANNING and retry_due) or due:
+            # A failed plan is retried at planner_frequency, not every cycle: on a large map one
+            # attempt costs far more than a control cycle.
             replanned = self._plan(now, global_pose, to_local)
             if not replanned and now - goal.last_valid_plan > self.params.planner_patience:
                 if self._plan_error_static or self._static_map_blocks(global_pose):
@@ -200,7 +206,8 @@ class Navigator:
             if now - goal.last_valid_control > self.params.controller_patience:
                 return self._trigger(now, local_pose, f"no safe velocity command for "
                                                       f"{self.params.controller_patience:.1f} s ({result.reason})")
-            self.state = State.PLANNING  # as move_base: re-plan, the plan may lead into a new obstacle
+            if not self._plan_still_clear(global_pose):
+                self.state = State.PLANNING  # the plan leads into a new obstacle: re-plan round it
             return StepResult(0.0, 0.0, self.status, self.text, replanned)
         goal.last_valid_control = now
         self.local_plan = result.command.trajectory
@@ -213,7 +220,9 @@ class Navigator:
         except PlanningError as e:
             self._plan_error = str(e)
             self._plan_error_static = e.static
+            self._plan_failed = True
             return False
+        self._plan_failed = False
         self.goal.last_valid_plan = now
         self.global_plan = plan.poses
         self.controller.set_plan(transform_poses(plan.poses, to_local))
@@ -283,6 +292,7 @@ class Navigator:
         self.goal.notes.append(f"{self._recovery.name} after {self.goal.trigger}: {step.note}")
         self._recovery = None
         self.state = State.PLANNING
+        self._plan_failed = False   # plan again at once: the recovery may have opened a way
         self.goal.last_valid_plan = now
         self.goal.last_valid_control = now
         self.oscillation.reset(now)
