@@ -183,16 +183,16 @@ class Navigator:
             # A failed plan is retried at planner_frequency, not every cycle: on a large map one
             # attempt costs far more than a control cycle.
             replanned = self._plan(now, global_pose, to_local)
-            if not replanned and now - goal.last_valid_plan > self.params.planner_patience:
-                if self._plan_error_static or self._static_map_blocks(global_pose):
-                    self._abort(f"Aborting: no valid plan for {self.params.planner_patience:.1f} s "
-                                f"({self._plan_error}); the map alone blocks it, so clearing sensed obstacles "
-                                f"cannot help")
-                    return StepResult(0.0, 0.0, self.status, self.text)
-                return self._trigger(now, local_pose, f"no valid plan for {self.params.planner_patience:.1f} s "
-                                                      f"({self._plan_error})")
-            if not replanned and self.state == State.PLANNING:
+        if not replanned and self._plan_failed and now - goal.last_valid_plan > self.params.planner_patience:
+            if self._plan_error_static or self._static_map_blocks(global_pose):
+                self._abort(f"Aborting: no valid plan for {self.params.planner_patience:.1f} s "
+                            f"({self._plan_error}); the map alone blocks it, so clearing sensed obstacles "
+                            f"cannot help")
                 return StepResult(0.0, 0.0, self.status, self.text)
+            return self._trigger(now, local_pose, f"no valid plan for {self.params.planner_patience:.1f} s "
+                                                  f"({self._plan_error})")
+        if not replanned and self.state == State.PLANNING:
+            return StepResult(0.0, 0.0, self.status, self.text)
 
         if self.oscillation.oscillating(now):
             return self._trigger(now, local_pose, f"the robot moved less than {self.params.oscillation_distance:.2f} m "
