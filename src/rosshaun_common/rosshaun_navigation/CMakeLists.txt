@@ -9,5 +9,6 @@ catkin_install_python(PROGRAMS
   nodes/amcl
   nodes/map_saver
   nodes/map_server
+  nodes/move_base
   nodes/slam_gmapping
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

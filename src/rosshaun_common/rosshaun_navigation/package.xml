@@ -21,5 +21,10 @@
   <depend>tf2_ros</depend>
   <depend>std_srvs</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>rosshaun_description</depend>
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
   <exec_depend>rosbash</exec_depend>
+  <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>actionlib_msgs</test_depend>
 </package>
