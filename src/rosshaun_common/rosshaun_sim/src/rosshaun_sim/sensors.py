@@ -26,6 +26,7 @@ from typing import Dict, NamedTuple, Optional, Tuple
 
 import numpy as np
 
+from . import raycast
 from .raycast import RayHits, angle_to_normal, cast_rays, cone_angles
 from .world import SURFACE_INDEX
 
@@ -156,6 +157,8 @@ class Ultrasonic:
     def __init__(self, config: UltrasonicConfig = UltrasonicConfig()):
         self.config = config
         self._offsets = cone_angles(0.0, config.opening, config.rays)[None, :]
+        self._cone_offsets = np.ascontiguousarray(self._offsets[0])
+        self._echo_params = {}
 
     def measure(self, geometry, origin, axis: float, height: float, humidity: float, outdoor: bool,
                 rng) -> float:
@@ -171,9 +174,32 @@ class Ultrasonic:
     def measure_many(self, geometry, origins, axes, height: float, humidity: float, outdoor: bool,
                      rng) -> np.ndarray:
         """Pings of several sensors at once: ``origins`` (S, 2), ``axes`` (S,). Returns (S,) ranges, 0 = no echo."""
+        if _cone_echo_kernel is not None:
+            axes = np.asarray(axes, dtype=float)
+            s = len(axes)
+            g = geometry.taller_than(height)
+            u = rng.random((5, s))
+            z = rng.standard_normal(s)
+            out = np.empty(s)
+            _cone_echo_kernel(np.ascontiguousarray(origins, dtype=float), axes, self._cone_offsets,
+                              float(self.config.max_range), g.seg_a, g.seg_e, g.seg_normal, g.seg_surface,
+                              g.seg_object, g.circ_center, g.circ_radius, g.circ_surface, g.circ_object, _DIFFUSE,
+                              self.echo_params(humidity), bool(outdoor), u, z, out)
+            return out
         ray_origins, angles = self.cone_rays(origins, axes)
         hits = cast_rays(geometry, ray_origins, angles, self.config.max_range, height)
         return self.from_hits(hits, geometry, origins, axes, height, humidity, outdoor, rng)
+
+    def echo_params(self, humidity: float) -> np.ndarray:
+        """The scalar parameters of the compiled echo selection, packed (cached per humidity)."""
+        packed = self._echo_params.get(humidity)
+        if packed is None:
+            c = self.config
+            packed = np.array([c.max_incidence, c.opening, c.min_range, c.max_range, c.ground_echo_range,
+                               c.ground_echo_prob, c.false_echo_rate * humidity, c.false_echo_max, c.noise,
+                               c.noise_relative, c.dropout], dtype=float)
+            self._echo_params[humidity] = packed
+        return packed
 
     def from_hits(self, hits, geometry, origins, axes, height: float, humidity: float, outdoor: bool,
                   rng) -> np.ndarray:
@@ -283,6 +309,68 @@ def _jit(function):
 
 _echo_kernel = _jit(_echo_loops)
 _sharp_kernel = _jit(_sharp_loops)
+_cast_kernel = raycast._kernel
+
+
+def _cone_echo_loops(origins, axes, cone_offsets, cast_range, seg_a, seg_e, seg_normal, seg_surface, seg_object,
+                     circ_center, circ_radius, circ_surface, circ_object, diffuse, echo, outdoor, u, z, out):
+    """:meth:`Ultrasonic.cone_rays`, the ray cast and :func:`_echo_loops` in one compiled call
+    (the per-call overhead of three calls and their numpy glue was most of a ping's cost).
+    ``echo`` packs the scalar parameters: max_incidence, opening, min_range, max_range,
+    ground_range, ground_prob, false_prob, false_max, noise, noise_relative, dropout."""
+    s, rays = axes.shape[0], cone_offsets.shape[0]
+    n = s * rays
+    ray_origins, angles = np.empty((n, 2)), np.empty(n)
+    for i in range(s):
+        for k in range(rays):
+            j = i * rays + k
+            ray_origins[j, 0] = origins[i, 0]
+            ray_origins[j, 1] = origins[i, 1]
+            angles[j] = axes[i] + cone_offsets[k]
+    best, normal = np.empty(n), np.empty(n)
+    surface, obstacle = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+    _cast_kernel(ray_origins, angles, cast_range, seg_a, seg_e, seg_normal, seg_surface, seg_object,
+                 circ_center, circ_radius, circ_surface, circ_object, best, surface, obstacle, normal)
+    _echo_kernel(best, surface, normal, origins, axes, rays, circ_center, circ_radius, diffuse, echo[0], echo[1],
+                 echo[2], echo[3], outdoor, echo[4], echo[5], echo[6], echo[7], echo[8], echo[9], echo[10], u, z, out)
+
+
+def _turret_loops(origin, yaw, us_offset, cone_offsets, reach, seg_a, seg_e, seg_normal, seg_surface, seg_object,
+                  circ_center, circ_radius, circ_surface, circ_object, ir_sees, sharp, z_ir, diffuse, echo, outdoor,
+                  u, z_us, v_out, d_out, us_out):
+    """:meth:`SensorSuite.turret_samples` as one compiled call: the IR beams (cast, then
+    :func:`_sharp_loops`) and both ultrasonic cones per turret angle (:func:`_cone_echo_loops`),
+    all from the turret ``origin`` (2,) with the cast range ``reach`` (each sensor applies its own
+    range limit). ``sharp`` packs a, b, fold,
+    max_range, output_max, no_return, bias, sigma, max_incidence, invalid_above."""
+    n = yaw.shape[0]
+    origins = np.empty((n, 2))
+    for i in range(n):
+        origins[i, 0] = origin[0]
+        origins[i, 1] = origin[1]
+    best, normal = np.empty(n), np.empty(n)
+    surface, obstacle = np.empty(n, dtype=np.int64), np.empty(n, dtype=np.int64)
+    _cast_kernel(origins, yaw, reach, seg_a, seg_e, seg_normal, seg_surface, seg_object,
+                 circ_center, circ_radius, circ_surface, circ_object, best, surface, obstacle, normal)
+    incidence = np.empty(n)
+    for i in range(n):
+        incidence[i] = math.acos(min(abs(math.cos(normal[i] - yaw[i])), 1.0)) if surface[i] >= 0 else np.nan
+    _sharp_kernel(best, surface, incidence, z_ir, ir_sees, sharp[0], sharp[1], sharp[2], sharp[3], sharp[4],
+                  sharp[5], sharp[6], sharp[7], sharp[8], sharp[9], v_out, d_out)
+    axes = np.empty(2 * n)
+    us_origins = np.empty((2 * n, 2))
+    for i in range(n):
+        axes[i] = yaw[i] + us_offset
+        axes[n + i] = yaw[i] - us_offset
+    for i in range(2 * n):
+        us_origins[i, 0] = origin[0]
+        us_origins[i, 1] = origin[1]
+    _cone_echo_kernel(us_origins, axes, cone_offsets, reach, seg_a, seg_e, seg_normal, seg_surface, seg_object,
+                     circ_center, circ_radius, circ_surface, circ_object, diffuse, echo, outdoor, u, z_us, us_out)
+
+
+_cone_echo_kernel = _jit(_cone_echo_loops) if _cast_kernel is not None else None
+_turret_kernel = _jit(_turret_loops) if _cast_kernel is not None else None
 
 
 # ---------------------------------------------------------------------------------------- IMU
@@ -457,6 +545,20 @@ class SensorSuite:
         self.srf02_names = names
         self._srf_xy = np.array([[sim.dims.srf02.sensors[n].x, sim.dims.srf02.sensors[n].y] for n in names])
         self._srf_yaw = np.array([sim.dims.srf02.sensors[n].yaw for n in names])
+        self._turret_reach = float(max(self.sharp.config.max_range * 1.5, self.turret_ultrasonic.config.max_range))
+        self._sharp_packed = {}
+
+    def _sharp_params(self) -> np.ndarray:
+        """The Sharp's scalar parameters for the compiled turret kernel (cached per sun level)."""
+        sun = self._sun()
+        packed = self._sharp_packed.get(sun)
+        if packed is None:
+            c = self.sharp.config
+            packed = np.array([c.curve_a, c.curve_b, c.fold_range, c.max_range, c.output_max, c.no_return_voltage,
+                               c.range_bias, math.hypot(c.noise, c.sun_noise * sun), c.max_incidence,
+                               c.invalid_above], dtype=float)
+            self._sharp_packed[sun] = packed
+        return packed
 
     def step(self, dt: float):
         r = self.sim.robot
@@ -500,16 +602,29 @@ class SensorSuite:
         ray cast for all IR beams, one for all ultrasonic cones). Returns four arrays:
         (ir_voltage [V], ir_range [m], us_left [m], us_right [m]); 0 range = no return."""
         sim, t = self.sim, self.sim.dims.turret
-        yaw = sim.robot.pose.yaw + np.asarray(turret_angles, dtype=float)
+        yaw = sim.robot.pose.yaw + np.asarray(turret_angles, dtype=float).reshape(-1)
         o = np.array(self.turret_origin())
         env = sim.world.environment
         n = len(yaw)
+        if _turret_kernel is not None:
+            g = sim.world.geometry.taller_than(t.height_above_ground)
+            # the same draws in the same order as the uncompiled path below
+            z_ir = sim.rng.standard_normal(n)
+            u = sim.rng.random((5, 2 * n))
+            z_us = sim.rng.standard_normal(2 * n)
+            v, d, us = np.empty(n), np.empty(n), np.empty(2 * n)
+            _turret_kernel(o, yaw, float(t.ultrasonic_offset), self.turret_ultrasonic._cone_offsets,
+                           self._turret_reach, g.seg_a, g.seg_e, g.seg_normal, g.seg_surface, g.seg_object,
+                           g.circ_center, g.circ_radius, g.circ_surface, g.circ_object, _IR_SEES,
+                           self._sharp_params(), z_ir, _DIFFUSE, self.turret_ultrasonic.echo_params(env.humidity),
+                           bool(env.outdoor), u, z_us, v, d, us)
+            return v, d, us[:n], us[n:]
         axes = np.concatenate([yaw + t.ultrasonic_offset, yaw - t.ultrasonic_offset])
         us_angles = (axes[:, None] + self.turret_ultrasonic._offsets).ravel()
         # one cast from the turret for the IR beams and all ultrasonic sub-rays; each sensor
         # applies its own range limit
-        reach = max(self.sharp.config.max_range * 1.5, self.turret_ultrasonic.config.max_range)
-        hits = cast_rays(sim.world.geometry, o, np.concatenate([yaw, us_angles]), reach, t.height_above_ground)
+        hits = cast_rays(sim.world.geometry, o, np.concatenate([yaw, us_angles]), self._turret_reach,
+                         t.height_above_ground)
         v, d = self.sharp.measure(hits.ranges[:n], hits.surface[:n], hits.incidence[:n], self._sun(), sim.rng)
         us_hits = RayHits(*(f[n:] for f in hits))
         us = self.turret_ultrasonic.from_hits(us_hits, sim.world.geometry, np.broadcast_to(o, (2 * n, 2)), axes,

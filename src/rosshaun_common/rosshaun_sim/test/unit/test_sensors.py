@@ -9,7 +9,7 @@ from rosshaun_sim.raycast import cast_rays
 from rosshaun_sim.robot import RobotNoise
 from rosshaun_sim.sensors import (ImuConfig, SensorConfig, SharpIR, Ultrasonic, UltrasonicConfig)
 from rosshaun_sim.simulation import SimConfig, Simulation
-from rosshaun_sim.world import Pose2D, parse_world
+from rosshaun_sim.world import Pose2D, load_world, parse_world
 
 DIMS = load_dimensions()
 
@@ -233,3 +233,29 @@ def test_compiled_and_numpy_sharp_conversion_agree():
                          math.hypot(c.noise, c.sun_noise * 0.7), c.max_incidence, c.invalid_above, v2, d2)
     assert np.allclose(v, v2) and np.allclose(d, d2)
     assert 0.2 < np.mean(d > 0) < 0.9
+
+
+def test_fused_turret_and_srf02_kernels_match_the_stepwise_path(monkeypatch):
+    """The one-call compiled turret and SRF02 paths give the same numbers for the same seed as
+    the ray cast, Sharp and echo steps called one by one."""
+    from rosshaun_sim import sensors
+
+    if sensors._turret_kernel is None:
+        pytest.skip("numba not available")
+
+    def run():
+        sim = Simulation(load_world("garden_default"), seed=3, start=Pose2D(1.0, 1.0, 0.3))
+        sim.set_wheel_speeds(3.0, 2.0)
+        out = []
+        for i in range(300):
+            sim.step()
+            out.append(np.concatenate(sim.sensors.turret_samples(np.linspace(-1.5, 1.5, 1 + i % 4))))
+            out.append(list(sim.sensors.srf02_ranges().values()))
+        return np.concatenate(out)
+
+    fused = run()
+    monkeypatch.setattr(sensors, "_turret_kernel", None)
+    monkeypatch.setattr(sensors, "_cone_echo_kernel", None)
+    stepwise = run()
+    assert np.array_equal(fused, stepwise)
+    assert 0.2 < np.mean(fused > 0) < 1.0
