@@ -543,8 +543,7 @@ class SensorSuite:
         self.gnss = Gnss(config.gnss, sim.rng, sim.world.datum)
         names = list(sim.dims.srf02.sensors)
         self.srf02_names = names
-        self._srf_xy = np.array([[sim.dims.srf02.sensors[n].x, sim.dims.srf02.sensors[n].y] for n in names])
-        self._srf_yaw = np.array([sim.dims.srf02.sensors[n].yaw for n in names])
+        self._srf_mounts = {n: (float(m.x), float(m.y), float(m.yaw)) for n, m in sim.dims.srf02.sensors.items()}
         self._turret_reach = float(max(self.sharp.config.max_range * 1.5, self.turret_ultrasonic.config.max_range))
         self._sharp_packed = {}
 
@@ -634,15 +633,21 @@ class SensorSuite:
     def srf02_ranges(self, names=None) -> Dict[str, float]:
         """Ranges [m] of the SRF02 front sensors (all four, or ``names``), 0 = no echo."""
         sim = self.sim
-        idx = [self.srf02_names.index(n) for n in (names or self.srf02_names)]
+        names = names or self.srf02_names
+        try:
+            mounts = [self._srf_mounts[n] for n in names]
+        except KeyError as e:
+            raise ValueError(f"srf02_ranges: unknown SRF02 {e.args[0]!r} (robot.yaml has "
+                             f"{', '.join(self.srf02_names)})") from None
         p = sim.robot.pose
         c, s = math.cos(p.yaw), math.sin(p.yaw)
-        xy = self._srf_xy[idx]
-        origins = np.column_stack([p.x + c * xy[:, 0] - s * xy[:, 1], p.y + s * xy[:, 0] + c * xy[:, 1]])
+        # plain float arithmetic for the one to four sensors: the same values as numpy's, without its per-op cost
+        origins = np.array([(p.x + c * bx - s * by, p.y + s * bx + c * by) for bx, by, _ in mounts])
+        axes = np.array([p.yaw + yaw for _, _, yaw in mounts])
         env = sim.world.environment
-        r = self.srf02.measure_many(sim.world.geometry, origins, p.yaw + self._srf_yaw[idx],
-                                    sim.dims.srf02.height_above_ground, env.humidity, env.outdoor, sim.rng)
-        return {self.srf02_names[i]: float(v) for i, v in zip(idx, r)}
+        r = self.srf02.measure_many(sim.world.geometry, origins, axes, sim.dims.srf02.height_above_ground,
+                                    env.humidity, env.outdoor, sim.rng)
+        return dict(zip(names, r.tolist()))
 
     def imu_reading(self) -> ImuReading:
         return self.imu.reading(self.sim.robot.pose.yaw)
