@@ -151,6 +151,36 @@ def box_overlaps_numpy(geometry, pose: Pose2D, x0: float, x1: float, y0: float, 
 _box_kernel = _compile_box()
 
 
+def _contact_loops(seg_a, seg_b, circ_center, circ_radius, px, py, yaw, v, omega, dt, x0, x1, y0, y1):
+    """Fraction of ``dt`` the box can move along the twist before it touches (8 bisections), as
+    :meth:`Robot.step` finds it with :func:`_advance` and :func:`box_overlaps`; for numba."""
+    lo, hi = 0.0, 1.0
+    for _ in range(8):
+        mid = 0.5 * (lo + hi)
+        h = dt * mid
+        dth = omega * h
+        if abs(dth) < 1e-9:
+            ax = px + v * h * math.cos(yaw + 0.5 * dth)
+            ay = py + v * h * math.sin(yaw + 0.5 * dth)
+        else:
+            r = v / omega
+            ax = px + r * (math.sin(yaw + dth) - math.sin(yaw))
+            ay = py + -r * (math.cos(yaw + dth) - math.cos(yaw))
+        ayaw = math.atan2(math.sin(yaw + dth), math.cos(yaw + dth))
+        if _box_kernel(seg_a, seg_b, circ_center, circ_radius, ax, ay, ayaw, x0, x1, y0, y1):
+            hi = mid
+        else:
+            lo = mid
+    return lo
+
+
+_contact_kernel = None
+if _box_kernel is not None:
+    import numba
+
+    _contact_kernel = numba.njit(cache=True, nogil=True)(_contact_loops)
+
+
 class Robot:
     """The simulated robot. Create with dimensions (``load_dimensions()``), a world's geometry,
     a start pose, a :class:`RobotNoise` and a numpy Generator; then call :meth:`step`.
@@ -286,13 +316,20 @@ class Robot:
         self.blocked = False
         if self.collides(new):
             self.blocked = True
-            lo, hi = 0.0, 1.0
-            for _ in range(8):
-                mid = 0.5 * (lo + hi)
-                if self.collides(_advance(self.pose, v, omega, dt * mid)):
-                    hi = mid
-                else:
-                    lo = mid
+            if _contact_kernel is not None:
+                # the broad-phase set of collides(new) holds every obstacle within 1 m of poses
+                # this close, so bisecting against it alone gives collides()'s answers
+                g, p = self._collide, self.pose
+                lo = _contact_kernel(g.seg_a, g.seg_b, g.circ_center, g.circ_radius, p.x, p.y, p.yaw, v, omega, dt,
+                                     *self.footprint)
+            else:
+                lo, hi = 0.0, 1.0
+                for _ in range(8):
+                    mid = 0.5 * (lo + hi)
+                    if self.collides(_advance(self.pose, v, omega, dt * mid)):
+                        hi = mid
+                    else:
+                        lo = mid
             new = _advance(self.pose, v, omega, dt * lo)
             v, omega = v * lo, omega * lo
         self.pose = new

@@ -147,3 +147,29 @@ def test_compiled_and_numpy_box_tests_agree():
         assert a == b
         hits += a
     assert 50 < hits < 1950
+
+
+def test_compiled_contact_bisection_matches_the_python_one(monkeypatch):
+    """Pushing into the fence: the compiled contact search stops the robot at the same poses
+    (bit for bit) as bisecting with collides() step by step."""
+    from rosshaun_sim import robot as robot_module
+    from rosshaun_sim.world import load_world
+
+    if robot_module._contact_kernel is None:
+        pytest.skip("numba not available")
+
+    def run():
+        sim = Simulation(load_world("garden_default"), seed=7, start=Pose2D(1.0, 1.0, math.pi))
+        poses, blocked = [], 0
+        for speeds in ((3.0, 3.0), (3.0, -1.0), (2.0, 3.0)):
+            sim.set_wheel_speeds(*speeds)
+            for _ in range(400):
+                sim.step()
+                blocked += sim.robot.blocked
+                poses.append((*sim.robot.pose, sim.robot.bumper_closed))
+        return poses, blocked
+
+    compiled, blocked = run()
+    monkeypatch.setattr(robot_module, "_contact_kernel", None)
+    assert run() == (compiled, blocked)
+    assert blocked > 100
