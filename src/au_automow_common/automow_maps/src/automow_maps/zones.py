@@ -24,11 +24,11 @@ The perimeter YAML (written by field_mapper, read by field_publisher)::
       - [[4.0, 3.0], [5.0, 3.0], [5.0, 4.0]]
 """
 import os
-import tempfile
 from dataclasses import dataclass, field
 from typing import List, Tuple
 
 import yaml
+from rosshaun_navigation.occupancy import atomic_write
 
 from .geometry import ZoneError, clean_polygon, grow, shrink, union
 
@@ -137,17 +137,7 @@ def save_perimeter(path, perimeter: Perimeter):
     directory = os.path.dirname(os.path.abspath(path))
     os.makedirs(directory, exist_ok=True)
     text = yaml.safe_dump(perimeter.to_dict(), default_flow_style=None, sort_keys=False)
-    fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", dir=directory)
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    atomic_write(path, text.encode())
     return path
 
 

@@ -185,7 +185,9 @@ def load_map(yaml_path, frame_id="map") -> OccupancyMap:
     return grid
 
 
-def _atomic_write(path, data: bytes):
+def atomic_write(path, data: bytes):
+    """Write ``data`` to ``path`` so readers see the old file or the new one, never a part:
+    a temporary file in the same folder, flushed to disk, then renamed over ``path``."""
     directory = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", dir=directory)
     try:
@@ -233,7 +235,7 @@ def save_map(basename, grid: OccupancyMap, mode="trinary", occupied_thresh=0.65,
     pixels = encode_pixels(grid, mode, occ, free)
     header = f"P5\n# CREATOR: rosshaun map_saver {grid.resolution:.3f} m/pix\n{grid.width} {grid.height}\n255\n"
     image_path = basename + ".pgm"
-    _atomic_write(image_path, header.encode("ascii") + pixels.tobytes())
+    atomic_write(image_path, header.encode("ascii") + pixels.tobytes())
     meta = {
         "image": os.path.basename(image_path),
         "resolution": float(grid.resolution),
@@ -245,5 +247,5 @@ def save_map(basename, grid: OccupancyMap, mode="trinary", occupied_thresh=0.65,
     if mode != "trinary":
         meta["mode"] = mode
     yaml_path = basename + ".yaml"
-    _atomic_write(yaml_path, yaml.safe_dump(meta, default_flow_style=None, sort_keys=False).encode())
+    atomic_write(yaml_path, yaml.safe_dump(meta, default_flow_style=None, sort_keys=False).encode())
     return yaml_path
