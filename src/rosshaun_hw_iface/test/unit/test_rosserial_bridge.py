@@ -270,9 +270,15 @@ def test_unanswered_request_is_repeated_until_the_device_answers():
     link.pump()
     assert link.bridge.synced
     link.clock.t += 1.1
-    link.to_device.queue.clear()
     link.bridge.tick()
-    assert link.to_device.empty()  # synced: no more requests
+    assert link.to_device.queue[-1] == protocol.REQUEST_TOPICS_FRAME  # once more, to confirm the set
+    link.pump()
+    link.clock.t += 1.1
+    link.bridge.tick()
+    assert link.bridge.settled
+    link.clock.t += 1.1
+    link.bridge.tick()
+    assert link.to_device.empty()  # the same answer twice: no more requests
 
 
 def test_service_with_wrong_md5_is_not_served():
@@ -298,3 +304,74 @@ def test_groovy_device_is_named_in_the_sync_error():
     errors = [text for level, text in link.ros.logs if level == LOG_ERROR]
     assert any("unable to sync" in text and "0xff" in text and "groovy" in text for text in errors)
     assert link.bridge.status().level == DIAG_ERROR
+
+
+def drop_first_frame(link, topic_id, name):
+    """The device's next frame on ``topic_id`` naming ``name`` is lost on the wire (a busy host)."""
+    send = link.nh._write
+    lost = []
+
+    def write(frame):
+        if not lost and frame[5:7] == topic_id.to_bytes(2, "little") and name.encode() in frame:
+            lost.append(frame)
+            return
+        send(frame)
+
+    link.nh._write = write
+    return lost
+
+
+def negotiate_with_retries(link, seconds=5):
+    link.bridge.connected()
+    for _ in range(seconds):
+        link.pump()
+        link.clock.t += 1.1
+        link.bridge.tick()
+    link.pump()
+
+
+@pytest.mark.parametrize("half", [protocol.ID_SERVICE_SERVER + protocol.ID_PUBLISHER,
+                                  protocol.ID_SERVICE_SERVER + protocol.ID_SUBSCRIBER])
+def test_lost_topic_info_of_a_service_half_still_ends_served(half):
+    link = Link()
+    link.nh.advertise("status", Status)
+    link.nh.advertise_service("mower_state", MowerState, lambda req: MowerStateResponse(accepted=True, message="ok"))
+    lost = drop_first_frame(link, half, "mower_state")
+    negotiate_with_retries(link)
+    assert lost, "the test must really lose the frame"
+    assert "mower_state" in link.ros.servers
+    assert link.bridge.settled and link.bridge.status().level == DIAG_OK
+
+
+def test_lost_topic_info_of_a_device_client_half_is_negotiated_again():
+    link = Link()
+    client = link.nh.service_client("mower_state", MowerState)
+    lost = drop_first_frame(link, protocol.ID_SERVICE_CLIENT + protocol.ID_SUBSCRIBER, "mower_state")
+    negotiate_with_retries(link)
+    assert lost and link.bridge.settled
+    link.ros.proxies["mower_state"] = lambda req: MowerStateResponse(state=3)
+    assert client.call(MowerStateRequest()) == MowerStateResponse(state=3)
+
+
+def test_lost_topic_info_of_a_publisher_is_requested_again():
+    link = Link()
+    pub = link.nh.advertise("status", Status)
+    lost = drop_first_frame(link, protocol.ID_PUBLISHER, "status")
+    link.bridge.connected()
+    link.pump()
+    assert lost and link.ros.publishers == []
+    pub.publish(Status(state=2))  # on an id the bridge never heard of
+    negotiate_with_retries(link)
+    assert link.ros.publishers == [("status", Status)] and link.bridge.settled
+    pub.publish(Status(state=3))
+    link.pump()
+    assert link.ros.published["status"] == [Status(state=3)]
+
+
+def test_lost_topic_info_of_a_subscriber_is_found_by_the_confirming_request():
+    link = Link()
+    link.nh.advertise("status", Status)
+    link.nh.subscribe("stepper_setpoint", StepperSetpoint, lambda msg: None)
+    lost = drop_first_frame(link, protocol.ID_SUBSCRIBER, "stepper_setpoint")
+    negotiate_with_retries(link)
+    assert lost and list(link.ros.subscribers) == ["stepper_setpoint"] and link.bridge.settled

@@ -143,3 +143,31 @@ def test_the_simulator_finds_both_emulators_by_name():
     from rosshaun_sim.devices import available_devices
 
     assert {"mega", "razor_imu"} <= set(available_devices())
+
+
+def test_service_is_served_after_a_stalled_emulator_cut_its_topic_info():
+    """A loaded host: the emulator (which sends its bytes once per physics step) is descheduled in the
+    middle of the mower_state TopicInfo for longer than the bridge's frame time-out, so the bridge
+    drops that frame as truncated. Renegotiating must still end with the service on the ROS side."""
+    sim = Simulation(load_world("small_lawn"), config=SimConfig(robot_noise=RobotNoise.none()), seed=1,
+                     start=Pose2D(1.0, 2.0, 0.0))
+    link = LoopbackLink()
+    mega = create_device("mega", sim)
+    mega.attach(LoopbackPort(link))
+    sim.add_device(mega)
+    link.bridge.connected()
+    bridge = link.bridge
+    stalled = False
+    last = sim.time
+    while sim.time < 6.0:
+        sim.step()
+        link.deliver_to_bridge()
+        link.clock.t += sim.time - last
+        last = sim.time
+        if not stalled and bridge.decoder.pending and b"mower_state" in bytes(bridge.decoder._buffer):
+            link.clock.t += bridge.config.frame_timeout + 0.1  # the emulator's process gets no CPU
+            stalled = True
+        bridge.tick()
+    assert stalled and bridge.decoder.stats.truncated > 0, "the stall must really cut a frame"
+    assert "mower_state" in link.ros.servers
+    assert bridge.settled

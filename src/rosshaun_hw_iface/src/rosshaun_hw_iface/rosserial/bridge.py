@@ -12,6 +12,12 @@ Session: ``connected()`` when the port opens (sends the request-topics frame), `
 for every chunk read, ``tick()`` a few times a second, ``disconnected()`` when the port is lost,
 ``shutdown()`` at the end (sends TX_STOP). ROS endpoints survive a reconnect, so ROS peers keep
 their connections across a USB replug; only the topic-id routes are renegotiated.
+
+Negotiation survives lost frames: a device answers every topic request with all its TopicInfos,
+so the bridge keeps requesting (every ``request_retry``) until two answers in a row are the same,
+no service has only one of its halves, and no frame came on a topic id the device never announced.
+A single lost TopicInfo (a busy host overrunning the port, a frame cut by the frame time-out)
+would otherwise leave that endpoint missing for the whole session.
 """
 import io
 import struct
@@ -143,7 +149,8 @@ class _DeviceClient:
     def __init__(self, srv_class, proxy):
         self.srv_class = srv_class
         self.proxy = proxy
-        self.response_id = None
+        self.request_id = None       # device's publisher id: where its requests come from
+        self.response_id = None      # device's subscriber id: where responses go
 
 
 class Bridge:
@@ -171,6 +178,12 @@ class Bridge:
         self._last_sync = None
         self._last_rx = None
         self._last_request = None
+        # Negotiation rounds: the TopicInfo frames answering the latest request, and the previous answer
+        self._answer = set()
+        self._previous_answer = None
+        self._announced = set()          # topic ids the device announced since connecting
+        self._unannounced_traffic = False  # a frame on an id never announced: its TopicInfo was lost
+        self.settled = False             # the negotiated set is confirmed complete
 
     # --- session --------------------------------------------------------------------------
     def connected(self):
@@ -192,8 +205,22 @@ class Bridge:
             self._forget_routes()
 
     def request_topics(self):
-        self._last_request = self._clock()
+        with self._state_lock:
+            self._last_request = self._clock()
+            self._previous_answer, self._answer = self._answer, set()
+            self._unannounced_traffic = False
         self._send_raw(protocol.REQUEST_TOPICS_FRAME)
+
+    def _half_negotiated(self):
+        """Names of device services and service clients of which only one half is routed."""
+        halves = [(name, entry[2]) for name, entry in list(self._services.items()) + list(self._clients.items())]
+        return [name for name, endpoint in halves
+                if (endpoint.request_id is None) != (endpoint.response_id is None) and name not in self.refused]
+
+    def _negotiation_settled(self):
+        """True once the device's last answer repeats the one before, with nothing missing."""
+        return (bool(self._answer) and self._answer == self._previous_answer
+                and not self._unannounced_traffic and not self._half_negotiated())
 
     def shutdown(self):
         """Tell the device to stop sending (TX_STOP), then stop serving."""
@@ -218,8 +245,16 @@ class Bridge:
         if self.decoder.pending and self._last_rx is not None and now - self._last_rx > self.config.frame_timeout:
             for frame in self.decoder.expire():
                 self._dispatch(frame)
-        if self.connected_now and not self.synced and now - self._last_request > self.config.request_retry:
-            self.request_topics()
+        if self.connected_now and now - self._last_request > self.config.request_retry:
+            if not self.synced:
+                self.request_topics()
+            elif not self.settled:
+                if self._negotiation_settled():
+                    self.settled = True
+                else:
+                    self.request_topics()
+        if self.settled and self._unannounced_traffic:  # the device restarted with other endpoints
+            self.settled = False
         if self.connected_now and now - self._last_sync > self.config.sync_timeout:
             if self.synced:
                 self._ros.log(LOG_ERROR, "rosserial: lost sync with device, requesting topics again")
@@ -231,6 +266,7 @@ class Bridge:
                 self._ros.log(LOG_ERROR, "rosserial: unable to sync with device; possible link problem or a "
                                          "device built for another rosserial protocol version" + hint)
             self.synced = False
+            self.settled = False
             self._last_sync = now
             self.request_topics()
 
@@ -238,13 +274,17 @@ class Bridge:
         self._inbound.clear()
         self._outbound.clear()
         self.refused.clear()
+        self._answer, self._previous_answer = set(), None
+        self._announced.clear()
+        self._unannounced_traffic = False
+        self.settled = False
         for service in self._services.values():
             service[2].request_id = service[2].response_id = None
             with service[2].answered:
                 service[2].generation += 1
                 service[2].answered.notify_all()
         for client in self._clients.values():
-            client[2].response_id = None
+            client[2].request_id = client[2].response_id = None
 
     # --- sending --------------------------------------------------------------------------
     def _send_raw(self, data):
@@ -267,11 +307,16 @@ class Bridge:
         handler = self._reserved.get(topic_id)
         try:
             if handler is not None:
+                if topic_id in self._negotiation_ids:
+                    with self._state_lock:
+                        self._answer.add((topic_id, bytes(frame.payload)))
                 handler(self, frame.payload)
                 return
             route = self._inbound.get(topic_id)
             if route is None:
                 self.counters.unknown_topic += 1
+                if topic_id not in self._announced:
+                    self._unannounced_traffic = True
                 return
             route(frame.payload)
         except Exception as exc:  # noqa: BLE001 - genpy raises several kinds on a payload of the wrong shape
@@ -281,6 +326,7 @@ class Bridge:
     def _topic_info(self, payload):
         info = deserialize(TopicInfo, payload)
         with self._state_lock:
+            self._announced.add(info.topic_id)
             self._last_sync = self._clock()
             if not self.synced:
                 self.counters.negotiations += 1
@@ -439,6 +485,7 @@ class Bridge:
         info, srv_class = self._service_endpoint(payload, "_request_class")
         if srv_class is not None:
             client = self._device_client(info, srv_class)
+            client.request_id = info.topic_id
             name = info.topic_name
             self._inbound[info.topic_id] = lambda data: self._workers.submit(self._call_ros, name, client, data)
 
@@ -508,6 +555,10 @@ class Bridge:
         protocol.ID_TIME: _time_request,
         protocol.ID_TX_STOP: _tx_stop,
     }
+    _negotiation_ids = frozenset((
+        protocol.ID_PUBLISHER, protocol.ID_SUBSCRIBER,
+        protocol.ID_SERVICE_SERVER + protocol.ID_PUBLISHER, protocol.ID_SERVICE_SERVER + protocol.ID_SUBSCRIBER,
+        protocol.ID_SERVICE_CLIENT + protocol.ID_PUBLISHER, protocol.ID_SERVICE_CLIENT + protocol.ID_SUBSCRIBER))
 
     # --- diagnostics ----------------------------------------------------------------------
     def status(self):
@@ -516,11 +567,14 @@ class Bridge:
             level, message = DIAG_ERROR, "device not connected"
         elif not self.synced:
             level, message = DIAG_ERROR, "no sync with device"
+        elif self._half_negotiated():
+            level, message = DIAG_WARN, "negotiating: half of " + ", ".join(sorted(self._half_negotiated()))
         elif self.refused:
             level, message = DIAG_WARN, f"{len(self.refused)} topic(s) refused: " + ", ".join(sorted(self.refused))
         else:
             level, message = DIAG_OK, "synced"
-        values = [("connected", str(self.connected_now)), ("synced", str(self.synced))]
+        values = [("connected", str(self.connected_now)), ("synced", str(self.synced)),
+                  ("negotiation settled", str(self.settled))]
         values += [(k, str(v)) for k, v in stats.as_dict().items()]
         if stats.last_bad_version >= 0:
             values.append(("foreign protocol version seen", protocol.PROTOCOL_VERSION_NAMES.get(
