@@ -375,3 +375,16 @@ def test_lost_topic_info_of_a_subscriber_is_found_by_the_confirming_request():
     lost = drop_first_frame(link, protocol.ID_SUBSCRIBER, "stepper_setpoint")
     negotiate_with_retries(link)
     assert lost and list(link.ros.subscribers) == ["stepper_setpoint"] and link.bridge.settled
+
+
+def test_no_topic_requests_after_shutdown():
+    link = Link()
+    link.nh.advertise("status", Status)
+    link.connect()
+    link.bridge.shutdown()
+    assert link.to_device.queue[-1] == protocol.TX_STOP_FRAME
+    link.to_device.queue.clear()
+    for _ in range(20):  # past request_retry and sync_timeout: a stopped device stays stopped
+        link.clock.t += 1.1
+        link.bridge.tick()
+    assert link.to_device.empty()

@@ -184,6 +184,7 @@ class Bridge:
         self._announced = set()          # topic ids the device announced since connecting
         self._unannounced_traffic = False  # a frame on an id never announced: its TopicInfo was lost
         self.settled = False             # the negotiated set is confirmed complete
+        self._stopped = False            # shutdown() told the device to stop: no more requests
 
     # --- session --------------------------------------------------------------------------
     def connected(self):
@@ -224,6 +225,7 @@ class Bridge:
 
     def shutdown(self):
         """Tell the device to stop sending (TX_STOP), then stop serving."""
+        self._stopped = True
         if self.connected_now:
             self._send_raw(protocol.TX_STOP_FRAME)
         self._workers.shutdown(wait=False)
@@ -245,6 +247,8 @@ class Bridge:
         if self.decoder.pending and self._last_rx is not None and now - self._last_rx > self.config.frame_timeout:
             for frame in self.decoder.expire():
                 self._dispatch(frame)
+        if self._stopped:
+            return
         if self.connected_now and now - self._last_request > self.config.request_retry:
             if not self.synced:
                 self.request_topics()
