@@ -42,7 +42,7 @@ class BridgeConfig:
     sync_timeout: float = 15.0      # [s] no time request for this long: request topics again (rosserial: 3 x 5 s)
     frame_timeout: float = 0.5      # [s] silence in the middle of a frame before it is dropped as truncated
     service_timeout: float = 10.0   # [s] wait for a device's service response before failing the call
-    request_retry: float = 1.0      # [s] while unsynced, request topics again (an Arduino resetting on open misses one)
+    request_retry: float = 1.0      # [s] request topics again until the answer is complete and repeats
     max_payload: int = protocol.DEFAULT_MAX_PAYLOAD  # [bytes] longer frames are taken as corrupted headers
 
     def __post_init__(self):

@@ -11,7 +11,7 @@ class SerialNodeConfig:
     sync_timeout: float = 15.0       # [s] without a time request before topics are requested again
     frame_timeout: float = 0.5       # [s] of silence mid-frame before the partial frame is dropped
     service_timeout: float = 10.0    # [s] a ROS caller waits for the device's service response
-    request_retry: float = 1.0       # [s] while unsynced, between requests for the device's topics
+    request_retry: float = 1.0       # [s] between topic requests, until the device's answer is complete and repeats
     reconnect_period: float = 0.2    # [s] between attempts to reopen a lost port
     diagnostics_period: float = 1.0  # [s] between link diagnostics on /diagnostics
 
