@@ -14,6 +14,10 @@
   <depend>geometry_msgs</depend>
   <depend>rosshaun_msgs</depend>
   <exec_depend>python3-serial</exec_depend>
+  <depend>tf2_ros</depend>
+  <depend>rosshaun_description</depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <!-- rosserial bridge -->
@@ -23,4 +27,6 @@
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-genmsg</exec_depend>
   <test_depend>python3-hypothesis</test_depend>
+  <!-- Mega controller rostests run the emulated Mega in the simulator -->
+  <test_depend>rosshaun_sim</test_depend>
 </package>
