@@ -7,3 +7,9 @@ catkin_package()
 
 catkin_install_python(PROGRAMS nodes/slam_gmapping nodes/map_server nodes/map_saver
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# amcl (issue 9)
+catkin_install_python(PROGRAMS nodes/amcl DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/amcl.test)
+endif()

@@ -21,4 +21,6 @@
   <depend>tf2_ros</depend>
   <depend>diagnostic_msgs</depend>
   <exec_depend>rosbash</exec_depend>
+  <!-- amcl (issue 9) -->
+  <depend>std_srvs</depend>
 </package>
