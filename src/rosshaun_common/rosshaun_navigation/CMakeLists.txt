@@ -13,3 +13,5 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/amcl.test)
 endif()
+# move_base
+catkin_install_python(PROGRAMS nodes/move_base DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

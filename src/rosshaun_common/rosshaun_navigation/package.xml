@@ -23,4 +23,10 @@
   <exec_depend>rosbash</exec_depend>
   <!-- amcl (issue 9) -->
   <depend>std_srvs</depend>
+  <!-- move_base -->
+  <depend>rosshaun_description</depend>
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
 </package>
