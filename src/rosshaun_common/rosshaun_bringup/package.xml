@@ -13,6 +13,16 @@
   <exec_depend>rosshaun_description</exec_depend>
   <exec_depend>rosshaun_msgs</exec_depend>
   <exec_depend>rosshaun_teleop</exec_depend>
+  <exec_depend>rosshaun_hw_iface</exec_depend>
+  <exec_depend>rosshaun_navigation</exec_depend>
+  <exec_depend>rosshaun_sim</exec_depend>
+  <exec_depend>three_sd_lidar</exec_depend>
+  <exec_depend>automow_maps</exec_depend>
+  <exec_depend>automow_planning</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>rosbag</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosnode</test_depend>
   <test_depend>python3-pytest</test_depend>

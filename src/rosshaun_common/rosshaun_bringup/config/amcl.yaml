@@ -1,0 +1,21 @@
+# amcl for the 3sd scanner in a saved map: the filter rosshaun_navigation's bench/amcl measured
+# (likelihood field, 60 beams, diff-corrected odometry). Defaults and meanings: rosshaun_navigation
+# README, amcl table.
+use_map_topic: true
+laser_model_type: likelihood_field_prob
+laser_max_beams: 60
+laser_sigma_hit: 0.2
+laser_z_hit: 0.95
+laser_z_rand: 0.05
+odom_model_type: diff-corrected
+odom_alpha1: 0.05
+odom_alpha2: 0.01
+odom_alpha3: 0.02
+odom_alpha4: 0.01
+min_particles: 500
+max_particles: 5000
+resample_interval: 1
+recovery_alpha_slow: 0.001
+recovery_alpha_fast: 0.1
+update_min_d: 0.2
+update_min_a: 0.5236

@@ -1,0 +1,29 @@
+<launch>
+  <!-- Mowing mode (thesis 4.6; the launcher loads it on R1): map_server serves the saved map,
+       amcl localizes in it, move_base drives (its velocities go to the mux's nav_vel input),
+       field_publisher computes boundary, safety zone and cut area from the perimeter file,
+       path_planner sends the lanes to move_base, cutter_control switches the blade only inside
+       the cut area and cutting_coverage maps where the blade was. -->
+  <arg name="map" default="$(eval optenv('ROSSHAUN_MAP', env('HOME') + '/.ros/rosshaun/garden'))" doc="map basename: map.yaml and map_perimeter.yaml are read"/>
+  <arg name="autostart" default="true" doc="path_planner starts mowing at once (false: wait for path_planner/resume)"/>
+  <arg name="amcl_config" default="$(find rosshaun_bringup)/config/amcl.yaml" doc="amcl parameters"/>
+  <arg name="initial_pose_x" default="0.0" doc="amcl's initial pose x in map [m] (where mapping started: the map origin)"/>
+  <arg name="initial_pose_y" default="0.0" doc="amcl's initial pose y in map [m]"/>
+  <arg name="initial_pose_a" default="0.0" doc="amcl's initial yaw in map [rad]"/>
+
+  <node pkg="rosshaun_navigation" type="map_server" name="map_server" args="$(arg map).yaml" output="screen"/>
+  <node pkg="rosshaun_navigation" type="amcl" name="amcl" output="screen">
+    <rosparam command="load" file="$(arg amcl_config)"/>
+    <param name="initial_pose_x" value="$(arg initial_pose_x)"/>
+    <param name="initial_pose_y" value="$(arg initial_pose_y)"/>
+    <param name="initial_pose_a" value="$(arg initial_pose_a)"/>
+  </node>
+  <node pkg="rosshaun_navigation" type="move_base" name="move_base" output="screen">
+    <remap from="cmd_vel" to="nav_vel"/>
+    <remap from="odom" to="mobil_base_controller/odom"/>
+  </node>
+  <include file="$(find automow_planning)/launch/automow.launch">
+    <arg name="map" value="$(arg map)"/>
+    <arg name="autostart" value="$(arg autostart)"/>
+  </include>
+</launch>
