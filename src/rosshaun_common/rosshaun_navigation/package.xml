@@ -27,8 +27,6 @@
   <depend>rosshaun_description</depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>move_base_msgs</exec_depend>
-  <exec_depend>std_srvs</exec_depend>
-  <exec_depend>tf2_ros</exec_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>actionlib_msgs</test_depend>
 </package>
