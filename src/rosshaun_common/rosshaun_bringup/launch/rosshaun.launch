@@ -34,6 +34,7 @@
   <!-- ports, files, calibration -->
   <arg name="mega_port" default="$(eval device_dir + '/mega' if sim else '/dev/rosshaun_mega')" doc="the Mega's serial device (udev name by serial id; the simulator's pty link in sim)"/>
   <arg name="mega_baud" default="57600" doc="the Mega firmware's baud rate"/>
+  <arg name="mega_frame_timeout" default="$(eval 3.0 if sim else 0.5)" doc="serial_node ~frame_timeout [s wall]: in sim the emulated Mega's bytes are paced on sim time, and a loaded machine can stall the simulator mid-frame for longer than 0.5 s"/>
   <arg name="nano_port" default="$(eval device_dir + '/nano_lidar' if sim else '/dev/rosshaun_nano')" doc="the scanner Nano's serial device"/>
   <arg name="imu_port" default="$(eval device_dir + '/razor_imu' if sim else '/dev/ttyUSB1')" doc="the Razor IMU's serial device"/>
   <arg name="wheel_radius_multiplier" default="$(eval 0.99 if sim else 1.0)" doc="odometry calibration: effective rolling radius / nominal (about 1 % slip on grass)"/>
@@ -71,6 +72,7 @@
     <node if="$(arg rosserial)" pkg="rosshaun_hw_iface" type="serial_node" name="serial_node" output="screen">
       <param name="port" value="$(arg mega_port)"/>
       <param name="baud" value="$(arg mega_baud)"/>
+      <param name="frame_timeout" value="$(arg mega_frame_timeout)"/>
     </node>
     <node if="$(arg hw_iface)" pkg="rosshaun_hw_iface" type="rosshaun_hw_iface_node" name="rosshaun_hw_iface_node" output="screen">
       <param name="wheel_radius_multiplier" value="$(arg wheel_radius_multiplier)"/>
