@@ -23,6 +23,8 @@
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>rosbag</exec_depend>
+  <exec_depend>python3-shapely</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosnode</test_depend>
   <test_depend>python3-pytest</test_depend>
