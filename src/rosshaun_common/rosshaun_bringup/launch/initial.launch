@@ -18,6 +18,9 @@
   <arg name="rviz" default="false" doc="rviz on this computer"/>
   <arg name="record" default="false" doc="rosbag record"/>
   <arg name="map" default="$(eval optenv('ROSSHAUN_MAP', env('HOME') + '/.ros/rosshaun/garden'))" doc="map basename"/>
+  <arg name="initial_pose_x" default="0.0" doc="mowing mode: amcl's initial pose x in map [m] (0: where the mapping drive started and ended)"/>
+  <arg name="initial_pose_y" default="0.0" doc="mowing mode: amcl's initial pose y in map [m]"/>
+  <arg name="initial_pose_a" default="0.0" doc="mowing mode: amcl's initial yaw in map [rad]"/>
   <arg name="mega_port" default="$(eval device_dir + '/mega' if sim else '/dev/rosshaun_mega')" doc="the Mega's serial device"/>
   <arg name="nano_port" default="$(eval device_dir + '/nano_lidar' if sim else '/dev/rosshaun_nano')" doc="the scanner Nano's serial device"/>
   <arg name="robot_address" default="" doc="robot host to start the base on over ssh (empty: this computer)"/>

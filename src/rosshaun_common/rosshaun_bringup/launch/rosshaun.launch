@@ -39,6 +39,9 @@
   <arg name="imu_port" default="$(eval device_dir + '/razor_imu' if sim else '/dev/ttyUSB1')" doc="the Razor IMU's serial device"/>
   <arg name="wheel_radius_multiplier" default="$(eval 0.99 if sim else 1.0)" doc="odometry calibration: effective rolling radius / nominal (about 1 % slip on grass)"/>
   <arg name="map" default="$(eval optenv('ROSSHAUN_MAP', env('HOME') + '/.ros/rosshaun/garden'))" doc="map basename: map.yaml/.pgm, map_perimeter.yaml, map_coverage.*"/>
+  <arg name="initial_pose_x" default="0.0" doc="mowing mode: amcl's initial pose x in map [m] (0: where the mapping drive started and ended)"/>
+  <arg name="initial_pose_y" default="0.0" doc="mowing mode: amcl's initial pose y in map [m]"/>
+  <arg name="initial_pose_a" default="0.0" doc="mowing mode: amcl's initial yaw in map [rad]"/>
 
   <!-- a mode other than idle, mapping or mowing stops here, naming the value -->
   <arg name="mode_index" value="$(eval ['idle', 'mapping', 'mowing'].index(mode))"/>
@@ -107,7 +110,8 @@
       <param name="initial_mode" value="$(arg mode)"/>
       <rosparam param="modes" subst_value="true">
         mapping: {file: rosshaun_bringup/mapping.launch, args: {map: "$(arg map)"}}
-        mowing: {file: rosshaun_bringup/mowing.launch, args: {map: "$(arg map)"}}
+        mowing: {file: rosshaun_bringup/mowing.launch, args: {map: "$(arg map)", initial_pose_x: $(arg initial_pose_x),
+                 initial_pose_y: $(arg initial_pose_y), initial_pose_a: $(arg initial_pose_a)}}
       </rosparam>
     </node>
     <include if="$(eval mode == 'mapping' and not launcher)" file="$(find rosshaun_bringup)/launch/mapping.launch">
@@ -115,6 +119,9 @@
     </include>
     <include if="$(eval mode == 'mowing' and not launcher)" file="$(find rosshaun_bringup)/launch/mowing.launch">
       <arg name="map" value="$(arg map)"/>
+      <arg name="initial_pose_x" value="$(arg initial_pose_x)"/>
+      <arg name="initial_pose_y" value="$(arg initial_pose_y)"/>
+      <arg name="initial_pose_a" value="$(arg initial_pose_a)"/>
     </include>
   </group>
 </launch>

@@ -17,6 +17,9 @@
   <arg name="rviz" default="false" doc="rviz with the shipped config"/>
   <arg name="record" default="false" doc="rosbag record"/>
   <arg name="map" default="$(eval optenv('ROSSHAUN_MAP', env('HOME') + '/.ros/rosshaun/garden'))" doc="map basename"/>
+  <arg name="initial_pose_x" default="0.0" doc="mowing mode: amcl's initial pose x in map [m] (0: where the mapping drive started and ended)"/>
+  <arg name="initial_pose_y" default="0.0" doc="mowing mode: amcl's initial pose y in map [m]"/>
+  <arg name="initial_pose_a" default="0.0" doc="mowing mode: amcl's initial yaw in map [rad]"/>
 
   <include file="$(find rosshaun_bringup)/launch/initial.launch" pass_all_args="true">
     <arg name="sim" value="true"/>

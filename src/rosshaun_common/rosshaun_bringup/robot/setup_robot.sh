@@ -21,6 +21,11 @@ systemctl enable --now bluetooth
 echo "   pair once: plug the pad in by USB, answer 'yes' in 'bluetoothctl' when asked to authorize,"
 echo "   unplug, press PS. It then appears as /dev/input/js0 (joystick_dev)."
 
+echo "== roslaunch env-loader for starting nodes here from a PC: /opt/rosshaun/env.sh"
+install -d /opt/rosshaun
+sed -e "s|@ROOT@|$ROOT|g" "$HERE/env.sh" > /opt/rosshaun/env.sh
+chmod 755 /opt/rosshaun/env.sh
+
 echo "== start the robot base at boot (rosshaun-robot.service)"
 sed -e "s|@ROOT@|$ROOT|g" -e "s|@USER@|$USER_NAME|g" "$HERE/rosshaun-robot.service" \
   > /etc/systemd/system/rosshaun-robot.service

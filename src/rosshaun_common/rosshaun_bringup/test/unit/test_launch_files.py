@@ -59,13 +59,18 @@ def test_initial_launch_is_the_robot_base_on_the_usb_boards():
 
 
 def test_launcher_modes_point_at_the_mode_launch_files():
-    cfg = load("initial.launch", "map:=/tmp/lawn", "mode:=mowing")
-    modes = {m: {"file": param(cfg, f"/launcher/modes/{m}/file"), "args": {"map": param(cfg, f"/launcher/modes/{m}/args/map")}}
-             for m in (MAPPING, MOWING)}
+    cfg = load("initial.launch", "map:=/tmp/lawn", "mode:=mowing", "initial_pose_x:=1.5")
+    def args(mode):
+        prefix = f"/launcher/modes/{mode}/args/"
+        return {k[len(prefix):]: p.value for k, p in cfg.params.items() if k.startswith(prefix)}
+
+    modes = {m: {"file": param(cfg, f"/launcher/modes/{m}/file"), "args": args(m)} for m in (MAPPING, MOWING)}
     resolved = parse_modes(modes, lambda spec: os.path.join(LAUNCH_DIR, spec.split("/", 1)[1]))
     assert os.path.basename(resolved[MAPPING].file) == "mapping.launch"
     assert os.path.basename(resolved[MOWING].file) == "mowing.launch"
-    assert resolved[MOWING].args == ("map:=/tmp/lawn",)
+    assert resolved[MAPPING].args == ("map:=/tmp/lawn",)
+    assert set(resolved[MOWING].args) == {"map:=/tmp/lawn", "initial_pose_x:=1.5", "initial_pose_y:=0.0",
+                                          "initial_pose_a:=0.0"}
     assert all(os.path.isfile(resolved[m].file) for m in (MAPPING, MOWING))
     assert param(cfg, "/launcher/initial_mode") == "mowing"
 

@@ -51,3 +51,23 @@ def test_unwritable_directory_names_the_file(tmp_path):
 def test_map_basename_expands_home_and_drops_yaml():
     assert map_basename("~/m/garden.yaml") == os.path.expanduser("~/m/garden")
     assert map_basename("/a/b") == "/a/b"
+
+
+def test_world_maps_are_what_the_scanner_sees_and_the_lawn(tmp_path):
+    from automow_maps.zones import load_perimeter
+    from rosshaun_bringup.world_maps import save_world_maps
+    from rosshaun_sim.world import load_world
+
+    world = load_world("garden_default")
+    path = save_world_maps(world, str(tmp_path / "maps" / "garden"))
+    grid = load_map(path)
+    perimeter = load_perimeter(str(tmp_path / "maps" / "garden_perimeter.yaml"))
+    assert [list(p) for p in perimeter.lawns[0]] == world.lawns[0].polygon.tolist()
+    assert len(perimeter.no_go) == len(world.no_go) == 2
+    # the house wall is mapped, the 10 cm border stones of the flower bed (below the scan plane) are not
+    stones = [o for o in world.obstacles if o.type == "border_stone"]
+    assert stones and grid.occupied().any()
+    for stone in stones:
+        pts = stone.points
+        col, row = grid.world_to_cell(pts[:, 0], pts[:, 1])
+        assert not grid.occupied()[row, col].any()
