@@ -23,7 +23,7 @@ import numpy as np
 from shapely.geometry import Point
 from shapely.prepared import prep
 
-from .plan import Cutter
+from .plan import Cutter, read_ranged_params
 
 LOOKAHEAD_SAMPLES = 3  # points checked along the predicted arc (a turn can swing out and back)
 RUN = 2   # rosshaun_msgs/ControllerState.RUN
@@ -46,17 +46,7 @@ class BladeParams:
 
     @classmethod
     def from_params(cls, get):
-        values = {}
-        for name, (low, high) in cls._RANGES.items():
-            raw = get("~" + name, getattr(cls, name))
-            try:
-                value = float(raw)
-            except (TypeError, ValueError) as e:
-                raise ValueError(f"~{name}: expected a number, got {raw!r}") from e
-            if not low <= value <= high:
-                raise ValueError(f"~{name}: must be in [{low}, {high}], got {value}")
-            values[name] = value
-        return cls(**values)
+        return read_ranged_params(cls, get)
 
 
 @dataclass(frozen=True)

@@ -42,6 +42,25 @@ class PlanError(ValueError):
     """Nothing can be planned (empty domain, bad parameter)."""
 
 
+def read_ranged_params(cls, get):
+    """Build the parameter dataclass ``cls`` from ``get(name, default)``: each field named in
+    ``cls._RANGES`` is read as ``~name``, converted to its default's type and range-checked; errors
+    name the parameter."""
+    values = {}
+    for name, (low, high) in cls._RANGES.items():
+        default = getattr(cls, name)
+        raw = get("~" + name, default)
+        try:
+            value = type(default)(raw)
+        except (TypeError, ValueError) as e:
+            kind = "whole number" if isinstance(default, int) else "number"
+            raise ValueError(f"~{name}: expected a {kind}, got {raw!r}") from e
+        if not low <= value <= high:
+            raise ValueError(f"~{name}: must be in [{low}, {high}], got {value}")
+        values[name] = value
+    return cls(**values)
+
+
 @dataclass(frozen=True)
 class PlannerParams:
     """path_planner's plan parameters. ``from_params(get)`` reads and validates them."""
@@ -64,18 +83,7 @@ class PlannerParams:
 
     @classmethod
     def from_params(cls, get):
-        values = {}
-        for name, (low, high) in cls._RANGES.items():
-            default = getattr(cls, name)
-            raw = get("~" + name, default)
-            try:
-                value = type(default)(raw)
-            except (TypeError, ValueError) as e:
-                raise ValueError(f"~{name}: expected a {type(default).__name__}, got {raw!r}") from e
-            if not low <= value <= high:
-                raise ValueError(f"~{name}: must be in [{low}, {high}], got {value}")
-            values[name] = value
-        return cls(**values)
+        return read_ranged_params(cls, get)
 
 
 @dataclass(frozen=True)
