@@ -62,7 +62,13 @@ def test_world_maps_are_what_the_scanner_sees_and_the_lawn(tmp_path):
     path = save_world_maps(world, str(tmp_path / "maps" / "garden"))
     grid = load_map(path)
     perimeter = load_perimeter(str(tmp_path / "maps" / "garden_perimeter.yaml"))
-    assert [list(p) for p in perimeter.lawns[0]] == world.lawns[0].polygon.tolist()
+    # the lawn is recorded as the operator drives it: 1 m inside the real edge, every corner kept
+    from shapely.geometry import Polygon
+    recorded, lawn = Polygon(perimeter.lawns[0]), Polygon(world.lawns[0].polygon)
+    assert len(perimeter.lawns[0]) == len(world.lawns[0].polygon)
+    assert lawn.contains(recorded)
+    assert abs(lawn.exterior.distance(recorded.exterior) - 1.0) < 1e-6
+    assert abs(recorded.hausdorff_distance(lawn) - 2 ** 0.5) < 1e-6  # mitred corners
     assert len(perimeter.no_go) == len(world.no_go) == 2
     # the house wall is mapped, the 10 cm border stones of the flower bed (below the scan plane) are not
     stones = [o for o in world.obstacles if o.type == "border_stone"]
