@@ -22,18 +22,12 @@ def system_graph(master, hidden):
     publishers, subscribers, _ = master.getSystemState()
     edges = set()
     topics = set()
-    for topic, nodes in publishers:
-        if topic in hidden:
-            continue
-        for node in nodes:
-            edges.add((node, topic))
+    for registrations, node_to_topic in ((publishers, True), (subscribers, False)):
+        for topic, nodes in registrations:
+            if topic in hidden:
+                continue
             topics.add(topic)
-    for topic, nodes in subscribers:
-        if topic in hidden:
-            continue
-        for node in nodes:
-            edges.add((topic, node))
-            topics.add(topic)
+            edges.update((node, topic) if node_to_topic else (topic, node) for node in nodes)
     # a topic nobody reads or nobody writes is noise in a picture of the data flow
     linked = {t for t in topics if any(a == t for a, _ in edges) and any(b == t for _, b in edges)}
     return {(a, b) for a, b in edges if (a in linked or b in linked)}, linked
