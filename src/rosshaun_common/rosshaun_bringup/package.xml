@@ -25,6 +25,9 @@
   <exec_depend>rosbag</exec_depend>
   <exec_depend>python3-shapely</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosnode</test_depend>
   <test_depend>python3-pytest</test_depend>
