@@ -1,5 +1,5 @@
 <launch>
-  <!-- Robot model and its static transforms (base_footprint -> base_link -> sensors). -->
+  <!-- Robot model and its static transforms (base_link -> base_footprint and the sensors). -->
   <arg name="dimensions" default="$(find rosshaun_description)/config/robot.yaml"
        doc="robot dimensions YAML the URDF is built from"/>
   <arg name="publish_frequency" default="20.0" doc="robot_state_publisher rate [Hz]"/>

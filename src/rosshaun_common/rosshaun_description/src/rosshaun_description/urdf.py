@@ -1,8 +1,9 @@
 """Builds Rosshaun's URDF from its dimensions (xacro is not in Debian, and one YAML should hold
 every length, so the model is generated rather than written by hand).
 
-Frames (REP 105 / REP 120): base_footprint on the ground below base_link; base_link at the centre
-of the drive axle; left_wheel_link, right_wheel_link (continuous); caster_link; laser_link (the
+Frames (REP 105 / REP 120): base_link at the centre of the drive axle, the tree's root (the
+interface node publishes odom -> base_link, so base_link must have no parent in the URDF);
+base_footprint on the ground below it; left_wheel_link, right_wheel_link (continuous); caster_link; laser_link (the
 3sd turret's scan plane); imu_link; bumper_link; srf02_<name> for each front ultrasonic sensor
 (x along the sensor's axis, as sensor_msgs/Range expects); cutter_link at the blade disc.
 """
@@ -11,7 +12,7 @@ import xml.etree.ElementTree as ET
 
 from .dimensions import SRF02_NAMES, RobotDimensions
 
-ROOT_LINK = "base_footprint"
+ROOT_LINK = "base_link"
 
 
 def srf02_frame(name: str) -> str:
@@ -70,11 +71,11 @@ def build_urdf(dims: RobotDimensions, name: str = "rosshaun") -> str:
     _material(robot, "orange", (1.0, 0.5, 0.0, 1.0))
     _material(robot, "red", (0.8, 0.1, 0.1, 0.6))
 
-    _link(robot, ROOT_LINK)
     chassis_z = d.chassis.ground_clearance + d.chassis.height / 2.0 - axle_z
-    _link(robot, "base_link", ("box", {"size": (d.chassis.length, d.chassis.width, d.chassis.height)}),
+    _link(robot, ROOT_LINK, ("box", {"size": (d.chassis.length, d.chassis.width, d.chassis.height)}),
           origin=(d.chassis.x, 0, chassis_z, 0, 0, 0), material="green", mass=12.0)
-    _joint(robot, "base_footprint_joint", ROOT_LINK, "base_link", (0, 0, axle_z))
+    _link(robot, "base_footprint")
+    _joint(robot, "base_footprint_joint", ROOT_LINK, "base_footprint", (0, 0, -axle_z))
 
     for side, sign in (("left", 1.0), ("right", -1.0)):
         link = f"{side}_wheel_link"

@@ -1,4 +1,5 @@
-"""The generated URDF parses, forms one tree rooted at base_footprint, and puts every frame where
+"""The generated URDF parses, forms one tree rooted at base_link (odom -> base_link comes from
+the interface node), and puts every frame where
 robot.yaml says."""
 import math
 import xml.etree.ElementTree as ET
@@ -30,11 +31,12 @@ def _joints(root):
 def _position_in_footprint(joints, link):
     """Translation of ``link`` in base_footprint; valid because only leaf frames (srf02) are rotated."""
     x = y = z = 0.0
-    while link != "base_footprint":
+    while link != "base_link":
         parent, _, xyz, rpy = joints[link]
         x, y, z = x + xyz[0], y + xyz[1], z + xyz[2]
         link = parent
-    return x, y, z
+    footprint = joints["base_footprint"][2]
+    return x - footprint[0], y - footprint[1], z - footprint[2]
 
 
 def test_tree_has_all_frames_and_one_root(urdf):
@@ -43,18 +45,19 @@ def test_tree_has_all_frames_and_one_root(urdf):
                 "imu_link", "bumper_link", "cutter_link"} | {srf02_frame(n) for n in SRF02_NAMES}
     assert expected == links
     joints = _joints(urdf)
-    assert set(joints) == links - {"base_footprint"}, "every link but the root has exactly one parent"
+    assert set(joints) == links - {"base_link"}, "every link but the root has exactly one parent"
     for link in links:  # every chain ends at the root, no cycles
         seen = set()
-        while link != "base_footprint":
+        while link != "base_link":
             assert link not in seen
             seen.add(link)
             link = joints[link][0]
 
 
 def test_base_link_is_at_axle_height(urdf):
-    joints = _joints(urdf)
-    assert joints["base_link"][2] == pytest.approx([0, 0, DIMS.drive.wheel_radius])
+    parent, kind, xyz, _ = _joints(urdf)["base_footprint"]
+    assert (parent, kind) == ("base_link", "fixed")
+    assert xyz == pytest.approx([0, 0, -DIMS.drive.wheel_radius])
 
 
 def test_wheels_match_separation_and_radius(urdf):
