@@ -16,3 +16,6 @@ install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 # rosserial bridge
 catkin_install_python(PROGRAMS nodes/serial_node DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# wheel joint angles from the step counts, for robot_state_publisher
+catkin_install_python(PROGRAMS nodes/wheel_joint_states DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -36,4 +36,6 @@
     <arg name="mux" value="true"/>
     <arg name="launcher" value="true"/>
   </include>
+  <!-- the wheel joints of the robot model, from the Mega's step counts -->
+  <node pkg="rosshaun_hw_iface" type="wheel_joint_states" name="wheel_joint_states"/>
 </launch>

@@ -5,7 +5,7 @@ from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Quaternion, TransformStamped
 from nav_msgs.msg import Odometry
 from rosshaun_msgs.srv import MowerStateRequest
-from sensor_msgs.msg import Imu, Range
+from sensor_msgs.msg import Imu, JointState, Range
 
 from .base_controller import covariance_matrix
 
@@ -98,4 +98,11 @@ def imu_msg(sample, stamp, params) -> Imu:
         cov = [0.0] * 9
         cov[0], cov[4], cov[8] = diagonal
         setattr(msg, field, cov)
+    return msg
+
+
+def joint_state_msg(state, names, stamp) -> JointState:
+    """WheelJointState -> sensor_msgs/JointState for robot_state_publisher (no efforts: none measured)."""
+    msg = JointState(name=list(names), position=list(state.position), velocity=list(state.velocity))
+    msg.header.stamp = stamp
     return msg

@@ -14,7 +14,7 @@ from rosshaun_bringup.launcher import MAPPING, MOWING, parse_modes
 LAUNCH_DIR = os.path.join(rospkg.RosPack().get_path("rosshaun_bringup"), "launch")
 
 BASE = {"robot_state_publisher", "serial_node", "rosshaun_hw_iface_node", "state_mux", "three_sd_lidar",
-        "cmd_vel_mux", "launcher"}
+        "cmd_vel_mux", "launcher", "wheel_joint_states"}
 MAPPING_NODES = {"slam_gmapping", "field_mapper", "map_store"}
 MOWING_NODES = {"map_server", "amcl", "move_base", "field_publisher", "path_planner", "cutter_control",
                 "cutting_coverage"}
