@@ -3,7 +3,9 @@ the simulator's ground truth see it. Requests go in where the PS3 pad's would (p
 state_mux, joy_vel into the velocity mux); out come the Mega's status (through serial_node and the
 interface node), its step counts and commanded wheel speeds, and the true pose and bumper.
 
-Every time here is ROS (= simulation) time, taken when a message arrives in the test."""
+Every time here is ROS (= simulation) time: a message's header stamp (the simulator's for ground
+truth, the interface node's arrival for status, the Mega's for step counts), or the arrival in
+the test where a message has no header."""
 import math
 import threading
 import time
@@ -22,13 +24,13 @@ class Chain:
     def __init__(self):
         self.cond = threading.Condition()
         self.status = None        # last rosshaun_msgs/Status
-        self.status_log = []      # (time, Status) since the last clear_logs()
+        self.status_log = []      # (stamp, Status) since the last clear_logs()
+        self.transitions = []     # (stamp, state name): every change of the Mega's state seen
         self.feedback = None      # last StepperFeedback
-        self.feedback_log = []    # (time, StepperFeedback)
+        self.feedback_log = []    # (stamp, StepperFeedback)
         self.truth = None         # last ground truth Odometry
-        self.truth_log = []       # (time, x, y, forward speed)
+        self.truth_log = []       # (stamp, x, y, forward speed)
         self.bumper = None        # last true bumper contact
-        self.bumper_since = None  # time the true bumper last changed
         self._velocity = None     # what the pad's stick commands, published at 10 Hz while not None
         self.ps3 = {s: rospy.Publisher(f"ps3/{s}", Bool, queue_size=5) for s in ("reset", "start", "mow", "estop")}
         self.joy_vel = rospy.Publisher("joy_vel", Twist, queue_size=1)
@@ -41,27 +43,27 @@ class Chain:
     # --- inputs ---------------------------------------------------------------------------------
     def _on_status(self, msg):
         with self.cond:
+            if self.status is None or msg.state != self.status.state:
+                self.transitions.append((round(stamp_or_now(msg), 3), STATES.get(msg.state, str(msg.state))))
             self.status = msg
-            self.status_log.append((rospy.get_time(), msg))
+            self.status_log.append((stamp_or_now(msg), msg))
             self.cond.notify_all()
 
     def _on_feedback(self, msg):
         with self.cond:
             self.feedback = msg
-            self.feedback_log.append((rospy.get_time(), msg))
+            self.feedback_log.append((stamp_or_now(msg), msg))
             self.cond.notify_all()
 
     def _on_truth(self, msg):
         with self.cond:
             self.truth = msg
             p = msg.pose.pose.position
-            self.truth_log.append((rospy.get_time(), p.x, p.y, msg.twist.twist.linear.x))
+            self.truth_log.append((stamp_or_now(msg), p.x, p.y, msg.twist.twist.linear.x))
             self.cond.notify_all()
 
     def _on_bumper(self, msg):
         with self.cond:
-            if msg.data != self.bumper:
-                self.bumper_since = rospy.get_time()
             self.bumper = msg.data
             self.cond.notify_all()
 
@@ -115,7 +117,13 @@ class Chain:
             self.press(button)
             if self.wait(lambda c: c.state() == state, timeout=0.5):
                 return
-        test.fail(f"ps3/{button}: the Mega stayed in {self.state()}, expected {state}")
+        test.fail(f"ps3/{button}: the Mega stayed in {self.state()}, expected {state}; {self.describe()}")
+
+    def describe(self):
+        """For failure messages: the Mega's state changes, its wheel commands, the true pose."""
+        f = self.feedback
+        return (f"state changes {self.transitions[-8:]}, wheel commands "
+                f"{(f.left, f.right) if f is not None else None}, truth {self.position() if self.truth else None}")
 
     def stick(self, velocity):
         """Hold the drive stick at ``velocity`` [m/s] (None: let go, nothing is published)."""
@@ -125,6 +133,11 @@ class Chain:
         """Wait ``seconds`` of simulation time (the clock may run slower than the wall's)."""
         end = rospy.get_time() + seconds
         self.wait(lambda c: rospy.get_time() >= end, timeout=TIMEOUT)
+
+
+def stamp_or_now(msg):
+    """The message's stamp [s], or now when it has none (the Mega's before its first time sync)."""
+    return msg.header.stamp.to_sec() if not msg.header.stamp.is_zero() else rospy.get_time()
 
 
 def steps_moved(log):
