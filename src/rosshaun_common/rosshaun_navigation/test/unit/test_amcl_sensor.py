@@ -47,6 +47,19 @@ def test_likelihood_field_prob_multiplies_beams():
     assert w[0] == pytest.approx(0.0517401 * 0.96, rel=1e-5)
 
 
+def test_likelihood_field_prob_temperature_takes_the_root_of_the_product():
+    model = LaserModel(one_obstacle_map(), params(laser_model_type="likelihood_field_prob",
+                                                  laser_likelihood_temperature=2.0))
+    beams = Beams(np.array([0.5, 1.0]), np.array([0.0, 0.0]), 5.0)
+    w = model.weights(np.array([[0.05, 0.05, 0.0]]), beams, (0.0, 0.0, 0.0))
+    assert w[0] == pytest.approx(math.sqrt(0.0517401 * 0.96), rel=1e-5)
+
+
+def test_temperature_below_one_is_refused_by_name():
+    with pytest.raises(ValueError, match="laser_likelihood_temperature"):
+        params(laser_likelihood_temperature=0.5)
+
+
 def test_end_points_off_the_map_score_as_max_distance():
     model = LaserModel(one_obstacle_map(), params(laser_model_type="likelihood_field_prob"))
     beams = Beams(np.array([4.0]), np.array([math.pi]), 5.0)

@@ -64,6 +64,9 @@ PARAMETERS = {
     "pose_jump_threshold_a": (math.pi / 4.0, "rad, a heading jump larger than this is logged with its cause"),
     "absolute_pose_timeout": (2.0, "s an absolute_pose fix is used for weighting and recovery seeding"),
     "absolute_pose_min_std": (0.05, "m, floor on the fix's position standard deviation"),
+    "laser_likelihood_temperature": (1.0, "likelihood_field_prob: the product of the beams' likelihoods is raised "
+                                          "to 1/this, as if this many beams of a sweep made one independent "
+                                          "measurement (1: amcl's product)"),
 }
 
 
@@ -114,6 +117,7 @@ class AmclParams:
     pose_jump_threshold_a: float = PARAMETERS["pose_jump_threshold_a"][0]
     absolute_pose_timeout: float = PARAMETERS["absolute_pose_timeout"][0]
     absolute_pose_min_std: float = PARAMETERS["absolute_pose_min_std"][0]
+    laser_likelihood_temperature: float = PARAMETERS["laser_likelihood_temperature"][0]
 
     def __post_init__(self):
         def check(name, ok, what):
@@ -149,6 +153,7 @@ class AmclParams:
         check("pose_jump_threshold_a", self.pose_jump_threshold_a > 0.0, "must be > 0")
         check("absolute_pose_timeout", self.absolute_pose_timeout > 0.0, "must be > 0")
         check("absolute_pose_min_std", self.absolute_pose_min_std > 0.0, "must be > 0")
+        check("laser_likelihood_temperature", self.laser_likelihood_temperature >= 1.0, "must be >= 1")
 
     @classmethod
     def from_params(cls, get):

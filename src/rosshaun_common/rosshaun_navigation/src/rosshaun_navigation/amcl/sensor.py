@@ -5,7 +5,11 @@
   ``laser_likelihood_max_dist``): ``pz = z_hit * exp(-d^2 / (2 sigma_hit^2)) + z_rand / range_max``;
   the particle's weight is ``1 + sum(pz^3)`` as in amcl (a tempered score that keeps one bad beam
   from vetoing a pose).
-* ``likelihood_field_prob``: the same ``pz`` multiplied over beams, ``exp(sum(log pz))``.
+* ``likelihood_field_prob``: the same ``pz`` multiplied over beams, ``exp(sum(log pz) / T)``
+  with ``T`` = ``laser_likelihood_temperature`` (1: amcl's plain product). Neighbouring beams of
+  one sweep hit the same wall and share its errors; as if independent, 60 of them make the
+  weights so sharp that the first scan of a global localization leaves a single (often wrong)
+  pose. ``T`` > 1 counts T beams as one measurement.
 * ``beam``: each beam is ray cast in the map from the particle (free cells only, as amcl's
   map_calc_range) and scored with the z_hit / z_short / z_max / z_rand mixture; weight
   ``1 + sum(pz^3)`` as in amcl.
@@ -57,6 +61,7 @@ class LaserModel:
         self.z_max, self.z_rand = params.laser_z_max, params.laser_z_rand
         self.sigma_hit, self.lambda_short = params.laser_sigma_hit, params.laser_lambda_short
         self.max_dist = params.laser_likelihood_max_dist
+        self.temperature = params.laser_likelihood_temperature
         self.occupied = grid.occupied()
         self.free = grid.free()
         self.distance = self._distance_field()
@@ -90,7 +95,7 @@ class LaserModel:
             pz = self._beam_pz(poses, beams, laser_pose)
             return 1.0 + (pz ** 3).sum(axis=1)
         if self.model == "likelihood_field_prob":
-            return np.exp(self._field_lookup(poses, beams, laser_pose, "log").sum(axis=1))
+            return np.exp(self._field_lookup(poses, beams, laser_pose, "log").sum(axis=1) / self.temperature)
         return 1.0 + self._field_lookup(poses, beams, laser_pose, "cube").sum(axis=1)
 
     def _field_tables(self, range_max):
