@@ -84,7 +84,40 @@ def test_scan_marks_hits_and_clears_along_rays():
     cm.mark_and_clear_scan(0.0, 0.0, [0.0], [1.8], 0.05, 5.0)
     cm.update()
     assert cm.cost_at(1.0, 0.0)[()] == 0
-    assert cm.cost_at(1.8, 0.0)[()] == LETHAL
+    assert cm.cost_at(1.8, 0.0)[()] == 0          # beyond confirm_range: one scan is not enough
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [1.82], 0.05, 5.0)
+    cm.update()
+    assert cm.cost_at(1.82, 0.0)[()] == LETHAL    # the next scan hits it (within a cell) again
+
+
+def test_far_echo_that_the_next_scan_sees_through_never_marks():
+    cm = _costmap()
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [1.4], 0.05, 5.0)    # a grass echo merged into the scan
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [3.0], 0.05, 5.0)    # the next sweep sees the fence behind
+    cm.mark_and_clear_scan(0.0, 0.0, [0.0], [1.4], 0.05, 5.0)    # another echo there: first again
+    cm.update()
+    assert cm.cost_at(1.4, 0.0)[()] == 0
+
+
+def test_a_hit_only_one_ray_sees_does_not_mark_but_a_surface_does():
+    cm = _costmap()
+    angles = np.radians([-1.0, -0.5, 0.0, 0.5, 1.0])
+    cm.mark_and_clear_scan(0.0, 0.0, angles, [3.0, 3.0, 0.7, 3.0, 3.0], 0.05, 5.0)
+    cm.update()
+    assert cm.cost_at(0.7, 0.0)[()] == 0
+    cm.mark_and_clear_scan(0.0, 0.0, angles, [3.0, 0.7, 0.7, 0.7, 3.0], 0.05, 5.0)
+    cm.update()
+    assert cm.cost_at(0.7, 0.0)[()] == LETHAL
+    assert cm.params.mark_single_ray_hits is False
+
+
+def test_footprint_clearing_removes_marks_under_the_robot():
+    cm = _costmap()
+    cm.mark_and_clear_scan(0.0, 0.0, np.radians([-0.5, 0.0, 0.5]), [0.1, 0.1, 0.1], 0.02, 5.0)
+    cm.update()
+    assert cm.cost_at(0.1, 0.0)[()] == LETHAL
+    cm.update((0.0, 0.0, 0.0))                   # the robot (radius 0.2) stands there
+    assert cm.cost_at(0.1, 0.0)[()] < INSCRIBED
 
 
 def test_scan_beyond_obstacle_range_clears_but_does_not_mark():
@@ -123,6 +156,33 @@ def test_range_cone_marks_arc_and_clears_inside():
     cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 1.3, 0.16, 6.0)  # echo beyond marking range
     cm.update()
     assert cm.cost_at(1.3, 0.0)[()] == 0
+
+
+def test_range_echo_explained_by_a_known_obstacle_marks_no_arc():
+    grid = _open_field()
+    edge = math.radians(14.0)                       # a fence post at the cone's edge answers
+    col, row = grid.world_to_cell(0.8 * math.cos(edge), 0.8 * math.sin(edge))
+    grid.data[row, col] = 100
+    cm = _costmap(grid, range_obstacle_range=1.0)
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.8, 0.16, 6.0)
+    cm.update()
+    other = math.radians(-10.0)
+    assert cm.cost_at(0.8 * math.cos(other), 0.8 * math.sin(other))[()] < INSCRIBED   # no false wall
+    assert not (cm.proximity == LETHAL).any()
+
+
+def test_unconfirmed_range_echo_clears_up_to_itself_only():
+    cm = _costmap(range_obstacle_range=1.0, range_clear_range=1.5)
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.5, 0.16, 6.0)
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.9, 0.16, 6.0, mark=False)
+    cm.update()
+    assert cm.cost_at(0.5, 0.0)[()] == 0             # cleared: the cone saw past it
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.5, 0.16, 6.0)
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.3, 0.16, 6.0, mark=False)
+    cm.update()
+    xs, ys = cm.cell_to_world(*np.nonzero(cm.proximity == LETHAL)[::-1])
+    assert np.allclose(np.hypot(xs, ys), 0.5, atol=0.05)   # the arc at 0.5 m stays, nothing at 0.3 m
+    assert len(xs) > 5
 
 
 def test_rolling_window_follows_robot_and_keeps_obstacles():

@@ -101,6 +101,30 @@ def test_turns_in_place_towards_a_lane_behind_it_without_overshooting():
     assert abs(abs(poses[first_move, 2]) - math.pi) < LocalPlannerParams().max_heading_error
 
 
+def test_turns_the_long_way_round_when_the_short_way_would_hit_an_obstacle():
+    planner, costmap = _planner(), _local_costmap(_field())
+    heading = math.radians(-100.0)
+    planner.set_plan(_lane((0.0, 0.0), (4.0 * math.cos(heading), 4.0 * math.sin(heading))))
+    post = (0.49 * math.cos(math.radians(-60)), 0.49 * math.sin(math.radians(-60)))  # in the clockwise sweep
+    pose, velocity, turned = np.zeros(3), (0.0, 0.0), []
+    limit = LocalPlannerParams().max_heading_error
+    for _ in range(120):
+        if abs((pose[2] - heading + math.pi) % (2 * math.pi) - math.pi) < limit:
+            break       # from here on the dynamic window drives
+        costmap.mark_points([post[0]], [post[1]])
+        costmap.update()
+        result = planner.compute(tuple(pose), velocity, costmap)
+        assert result.command is not None, result.reason
+        v, w = result.command.v, result.command.w
+        turned.append(w)
+        pose += [0.0, 0.0, w * DT]
+        velocity = (v, w)
+        assert not costmap.footprint_collides([pose])[0]
+    assert min(turned) >= 0.0 and max(turned) > 0.0     # counter-clockwise, never back and forth
+    assert abs((pose[2] - heading + math.pi) % (2 * math.pi) - math.pi) < limit
+    assert sum(turned) * DT > math.pi                    # the long way: more than half a turn
+
+
 def test_rotates_to_goal_yaw_once_inside_tolerance_and_stops():
     planner, costmap = _planner(), _local_costmap(_field())
     plan = _lane((0.0, 0.0), (1.0, 0.0))

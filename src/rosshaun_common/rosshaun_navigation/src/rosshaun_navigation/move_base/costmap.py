@@ -167,6 +167,7 @@ class Costmap:
         self.obstacles = np.zeros(shape, np.uint8)
         self.proximity = np.zeros(shape, np.uint8)
         self.seen = np.zeros(shape, bool)
+        self.hit_once = np.zeros(shape, bool)   # far scan hits waiting for a second scan to confirm them
         self.costs = self.static.copy()
 
     def set_static_map(self, grid: OccupancyMap):
@@ -223,7 +224,7 @@ class Costmap:
         dr = int(round((new_origin[1] - self.origin[1]) / res))
         if dc == 0 and dr == 0:
             return
-        for name, fill in (("obstacles", 0), ("proximity", 0), ("seen", False)):
+        for name, fill in (("obstacles", 0), ("proximity", 0), ("seen", False), ("hit_once", False)):
             setattr(self, name, _shift(getattr(self, name), dr, dc, fill))
         self.origin = new_origin
         if self._map is not None:
@@ -249,28 +250,48 @@ class Costmap:
     def mark_and_clear_scan(self, ox, oy, angles, ranges, range_min, range_max):
         """Ray-trace a scan taken at (ox, oy): clear along each ray, then mark the hits.
         ``angles`` are the rays' directions in this costmap's frame; rays with no return (inf or
-        >= range_max) clear out to raytrace_range."""
+        >= range_max) clear out to raytrace_range. Unless mark_single_ray_hits, a hit marks only
+        where a neighbouring ray ends close by: a real surface answers several adjacent rays,
+        while an ultrasonic ground or droplet echo merged into one ray of the 3sd scan does not
+        (it still clears up to its range). Hits beyond confirm_range need a second scan."""
         angles = np.asarray(angles, float)
         ranges = np.asarray(ranges, float)
         valid = np.isfinite(ranges) & (ranges >= range_min) & (ranges < range_max)
         no_return = (np.isposinf(ranges) | (ranges >= range_max)) & ~np.isnan(ranges)
         clear_len = np.where(valid, np.minimum(ranges, self.params.raytrace_range), 0.0)
         clear_len = np.where(no_return, min(self.params.raytrace_range, range_max), clear_len)
+        hit = valid & (ranges <= self.params.obstacle_range)
+        # Hits of earlier scans, before this one's rays clear them: a wall seen at a glancing
+        # angle has this scan's rays pass through cells the last scan hit.
+        earlier = ndimage.binary_dilation(self.hit_once, np.ones((3, 3), bool)) \
+            if (hit & (ranges > self.params.confirm_range)).any() else None
         rows, cols = self._ray_cells(ox, oy, angles, clear_len)
         self.obstacles[rows, cols] = FREE_SPACE
         self.seen[rows, cols] = True
-        hit = valid & (ranges <= self.params.obstacle_range)
+        self.hit_once[rows, cols] = False
+        if not self.params.mark_single_ray_hits and len(ranges) > 2:
+            hit &= _agrees_with_a_neighbour(ranges, self.resolution)
         hx = ox + np.cos(angles[hit]) * ranges[hit]
         hy = oy + np.sin(angles[hit]) * ranges[hit]
         col, row = self.world_to_cell(hx, hy)
         inside = self.in_bounds(col, row)
-        self.obstacles[row[inside], col[inside]] = LETHAL
-        self.seen[row[inside], col[inside]] = True
+        col, row, far = col[inside], row[inside], ranges[hit][inside] > self.params.confirm_range
+        if far.any():
+            # Beyond confirm_range a hit marks only where an earlier scan hit the same spot
+            # (within a cell) and no ray has cleared it since: a wall answers every sweep, the
+            # scanner's ultrasonic grass echoes (and the chords interpolated between them) do not.
+            confirmed = earlier[row, col]
+            self.hit_once[row[far], col[far]] = True
+            keep = ~far | confirmed
+            col, row = col[keep], row[keep]
+        self.obstacles[row, col] = LETHAL
+        self.seen[row, col] = True
 
-    def mark_and_clear_range(self, ox, oy, yaw, field_of_view, distance, min_range, max_range):
+    def mark_and_clear_range(self, ox, oy, yaw, field_of_view, distance, min_range, max_range, mark=True):
         """An SRF02 cone from (ox, oy) looking along ``yaw``: clear the proximity layer inside the
         cone up to the echo (or range_clear_range), and mark the arc at an echo within
-        range_obstacle_range. +inf or >= max_range means no echo; -inf (too close) marks at min_range."""
+        range_obstacle_range, unless a known obstacle in the cone explains the echo. ``mark`` False
+        (an echo not yet confirmed) only clears, up to the echo. +inf or >= max_range means no echo; -inf (too close) marks at min_range."""
         if math.isnan(distance):
             return
         if distance == -math.inf:
@@ -283,10 +304,27 @@ class Costmap:
         angles = yaw + spread
         rows, cols = self._ray_cells(ox, oy, angles, np.full(len(angles), clear_to))
         self.proximity[rows, cols] = FREE_SPACE
-        if echo and distance <= self.params.range_obstacle_range:
+        if mark and echo and distance <= self.params.range_obstacle_range:
             col, row = self.world_to_cell(ox + np.cos(angles) * distance, oy + np.sin(angles) * distance)
             inside = self.in_bounds(col, row)
+            if self._echo_explained(ox, oy, angles, distance):
+                return
             self.proximity[row[inside], col[inside]] = LETHAL
+
+    def _echo_explained(self, ox, oy, angles, distance):
+        """Whether a lethal cell of the static or the scan layer lies in the cone within
+        range_explained_window of the echo: then that obstacle (a fence seen obliquely) answered,
+        and marking the cone's whole arc would put a wall of false obstacles into free space."""
+        window = self.params.range_explained_window
+        if window <= 0:
+            return False
+        radii = np.arange(max(distance - window, 0.0), distance + window + 1e-9, self.resolution / 2.0)
+        xs = ox + np.cos(angles)[:, None] * radii[None, :]
+        ys = oy + np.sin(angles)[:, None] * radii[None, :]
+        col, row = self.world_to_cell(xs.ravel(), ys.ravel())
+        inside = self.in_bounds(col, row)
+        row, col = row[inside], col[inside]
+        return bool(((self.static[row, col] == LETHAL) | (self.obstacles[row, col] == LETHAL)).any())
 
     def mark_points(self, xs, ys):
         """Mark world points as lethal in the proximity layer (the bumper bar on contact)."""
@@ -306,10 +344,34 @@ class Costmap:
         self.obstacles[mask] = FREE_SPACE
         self.proximity[mask] = FREE_SPACE
         self.seen[mask] = False
+        self.hit_once[mask] = False
+
+    def clear_footprint(self, pose):
+        """Clear the sensed layers under the footprint at ``pose`` (costmap_2d's
+        footprint_clearing_enabled): the robot stands there, so nothing else can; a mark there
+        (an ultrasonic echo off the robot's own turret, say) would block every move."""
+        x, y, yaw = pose
+        reach = self.footprint.circumscribed_radius
+        c0, r0 = self.world_to_cell(x - reach, y - reach)
+        c1, r1 = self.world_to_cell(x + reach, y + reach)
+        rows, cols = np.mgrid[max(r0, 0):min(r1 + 1, self.height), max(c0, 0):min(c1 + 1, self.width)]
+        if not rows.size:
+            return
+        xs, ys = self.cell_to_world(cols.ravel(), rows.ravel())
+        c, s = math.cos(yaw), math.sin(yaw)
+        local = np.column_stack([c * (xs - x) + s * (ys - y), -s * (xs - x) + c * (ys - y)])
+        under = _points_in_polygon(local, np.asarray(self.footprint.polygon))
+        row, col = rows.ravel()[under], cols.ravel()[under]
+        self.obstacles[row, col] = FREE_SPACE
+        self.proximity[row, col] = FREE_SPACE
+        self.hit_once[row, col] = False
 
     # --- costs -----------------------------------------------------------------------------------
-    def update(self):
-        """Combine the layers (maximum) and inflate: refresh ``costs``."""
+    def update(self, robot_pose=None):
+        """Combine the layers (maximum) and inflate: refresh ``costs``. With ``robot_pose`` (x, y,
+        yaw in this costmap's frame) and footprint_clearing_enabled, the footprint is cleared first."""
+        if robot_pose is not None and self.params.footprint_clearing_enabled:
+            self.clear_footprint(robot_pose)
         combined = self.static.copy()
         if self.params.track_unknown_space:
             combined[(combined == NO_INFORMATION) & self.seen] = FREE_SPACE
@@ -333,6 +395,7 @@ class Costmap:
         clone.obstacles = np.zeros_like(self.obstacles)
         clone.proximity = np.zeros_like(self.proximity)
         clone.seen = np.zeros_like(self.seen)
+        clone.hit_once = np.zeros_like(self.hit_once)
         clone.update()
         return clone
 
@@ -374,6 +437,16 @@ class Costmap:
         data[costs == LETHAL] = 100
         data[costs == NO_INFORMATION] = -1
         return OccupancyMap(data.astype(np.int8), self.resolution, (self.origin[0], self.origin[1], 0.0), frame_id)
+
+
+def _agrees_with_a_neighbour(ranges, resolution):
+    """Rays whose range is within max(resolution, 5 %) of the previous or the next ray's."""
+    tolerance = np.maximum(resolution, 0.05 * np.where(np.isfinite(ranges), ranges, 0.0))
+    with np.errstate(invalid="ignore"):
+        diff = np.abs(np.diff(ranges))
+    close = np.zeros(len(ranges) + 1, bool)
+    close[1:-1] = diff <= np.minimum(tolerance[:-1], tolerance[1:]) + 1e-9
+    return close[:-1] | close[1:]
 
 
 def _shift(array, dr, dc, fill):

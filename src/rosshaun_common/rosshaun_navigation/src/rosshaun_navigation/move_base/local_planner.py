@@ -67,6 +67,7 @@ class DwaPlanner:
         self.plan = np.zeros((0, 3))
         self._progress = 0
         self._xy_latched = False
+        self._turn_direction = 0.0
 
     def set_plan(self, poses):
         """A new global plan (N x 3 in the local costmap's frame); keeps the goal latch only if the
@@ -75,6 +76,7 @@ class DwaPlanner:
         same_goal = len(self.plan) and np.allclose(poses[-1], self.plan[-1])
         self.plan = poses
         self._progress = 0
+        self._turn_direction = 0.0
         if not same_goal:
             self._xy_latched = False
 
@@ -82,6 +84,7 @@ class DwaPlanner:
         self.plan = np.zeros((0, 3))
         self._progress = 0
         self._xy_latched = False
+        self._turn_direction = 0.0
 
     # --- plan handling ---------------------------------------------------------------------------
     def _local_segment(self, x, y):
@@ -115,6 +118,7 @@ class DwaPlanner:
         if goal_dist <= p.xy_goal_tolerance or self._xy_latched:
             err = wrap(gyaw - yaw)
             if abs(err) <= p.yaw_goal_tolerance:
+                self._turn_direction = 0.0
                 if abs(v0) < 1e-3 and abs(w0) < 1e-3:
                     return ControlResult(Command(0.0, 0.0, np.array([pose])), goal_reached=True)
                 return ControlResult(self._stop(pose, velocity))
@@ -131,6 +135,7 @@ class DwaPlanner:
         if abs(heading_error) > p.max_heading_error and abs(v0) < 0.05:
             return self._turn_towards(pose, velocity, heading_error, costmap)
 
+        self._turn_direction = 0.0
         vs, ws = self._window(v0, w0, goal_dist if goal_in_window else math.inf)
         trajectories = self._simulate(pose, vs, ws)
         collides = costmap.footprint_collides(trajectories.reshape(-1, 3)).reshape(trajectories.shape[:2]).any(axis=1)
@@ -214,18 +219,26 @@ class DwaPlanner:
 
     def _turn_towards(self, pose, velocity, error, costmap: Costmap) -> ControlResult:
         """Turn in place towards ``error`` (rad): the speed that still stops in time, at least
-        min_in_place_vel_theta, within the acceleration limit."""
+        min_in_place_vel_theta, within the acceleration limit. The short way first; where that
+        sweeps the footprint over an obstacle (the nose close to a fence), the long way round,
+        and a turn once begun keeps its direction so the two do not alternate."""
         p = self.params
         v0, w0 = velocity
         dt = self.control_period
-        w_stop = math.sqrt(2.0 * p.acc_lim_theta * 0.8 * abs(error))
-        target = math.copysign(max(min(p.max_vel_theta, w_stop, abs(error) / dt), min(p.min_in_place_vel_theta,
-                                                                                     abs(error) / dt)), error)
+        x, y, yaw = pose
+        preferred = self._turn_direction or math.copysign(1.0, error)
+        for direction in (preferred, -preferred):
+            extent = abs(error) if direction * error > 0 else 2.0 * math.pi - abs(error)
+            steps = np.linspace(0.0, min(extent, math.pi / 2), 8)
+            sweep = np.column_stack([np.full(8, x), np.full(8, y), yaw + direction * steps])
+            if not costmap.footprint_collides(sweep).any():
+                break
+        else:
+            self._turn_direction = 0.0
+            return ControlResult(None, reason="turning in place towards the plan would hit an obstacle either way")
+        self._turn_direction = direction
+        w_stop = math.sqrt(2.0 * p.acc_lim_theta * 0.8 * extent)
+        target = direction * max(min(p.max_vel_theta, w_stop, extent / dt), min(p.min_in_place_vel_theta, extent / dt))
         w = max(w0 - p.acc_lim_theta * dt, min(w0 + p.acc_lim_theta * dt, target))
         v = math.copysign(max(abs(v0) - p.acc_lim_x * dt, 0.0), v0)
-        x, y, yaw = pose
-        steps = np.linspace(0.0, min(abs(error), math.pi / 2), 8)
-        sweep = np.column_stack([np.full(8, x), np.full(8, y), yaw + math.copysign(1.0, error) * steps])
-        if costmap.footprint_collides(sweep).any():
-            return ControlResult(None, reason="turning in place towards the plan would hit an obstacle")
         return ControlResult(Command(v, w, sweep))

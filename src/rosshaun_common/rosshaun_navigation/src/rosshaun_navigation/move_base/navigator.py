@@ -8,7 +8,8 @@ costmaps; the node refreshes them (``Costmap.update``) at their update_frequency
 States as in move_base: PLANNING -> CONTROLLING -> (CLEARING -> PLANNING ...). Recoveries run
 when no plan is found for planner_patience, no safe velocity for controller_patience, or the
 robot moves less than oscillation_distance in oscillation_timeout; in order: clear obstacles
-beyond conservative_reset_dist, rotate in place, clear all obstacles around the robot, rotate
+beyond conservative_reset_dist, back off (reverse back_off_distance where the way back is free),
+rotate in place, clear sensed obstacles beyond aggressive_reset_dist (all by default), rotate
 again. A bumper contact marks the bumper bar's cells, backs off and re-plans. Every abort's text
 names the trigger and what the recoveries did.
 """
@@ -80,7 +81,8 @@ class _Goal:
 
 class Navigator:
     def __init__(self, params: MoveBaseParams, global_costmap: Costmap, local_costmap: Costmap,
-                 planner: GlobalPlanner, controller: DwaPlanner, footprint: Footprint, logger=None):
+                 planner: GlobalPlanner, controller: DwaPlanner, footprint: Footprint, logger=None,
+                 throttled_logger=None):
         self.params = params
         self.global_costmap = global_costmap
         self.local_costmap = local_costmap
@@ -88,13 +90,19 @@ class Navigator:
         self.controller = controller
         self.footprint = footprint
         self.log = logger or (lambda msg: None)
+        self.log_throttled = throttled_logger or (lambda msg: None)
         self.oscillation = OscillationDetector(params.oscillation_timeout, params.oscillation_distance)
         recoveries = [ClearCostmaps("conservative_reset", [global_costmap, local_costmap],
                                     params.conservative_reset_dist)]
+        if params.back_off_distance > 0:
+            # Facing a fence or a hedge the robot can neither drive on nor turn in place; a short
+            # reverse (where the way back is free) gives the turn its room again.
+            recoveries.append(BackOff("escape_back_off", local_costmap, params.back_off_distance,
+                                      params.back_off_speed))
         if params.clearing_rotation_allowed:
             recoveries.append(RotateInPlace("rotate_recovery", local_costmap, params.rotation_speed))
         recoveries.append(ClearCostmaps("aggressive_reset", [global_costmap, local_costmap],
-                                        4.0 * footprint.circumscribed_radius))
+                                        params.aggressive_reset_dist))
         if params.clearing_rotation_allowed:
             recoveries.append(RotateInPlace("rotate_recovery", local_costmap, params.rotation_speed))
         self.recoveries = recoveries
@@ -111,6 +119,7 @@ class Navigator:
         self._plan_error = ""
         self._plan_error_static = False
         self._plan_failed = False
+        self._replanning_round_block = False
 
     # --- goals -----------------------------------------------------------------------------------
     def set_goal(self, now, pose):
@@ -122,6 +131,7 @@ class Navigator:
         self._recovery = None
         self._last_plan_time = -math.inf
         self._plan_failed = False
+        self._replanning_round_block = False
         self.controller.reset()
         self.oscillation.reset(now)
 
@@ -203,13 +213,18 @@ class Navigator:
             return StepResult(0.0, 0.0, self.status, self.text, replanned)
         if result.command is None:
             self.local_plan = np.zeros((0, 3))
+            self.log_throttled(f"move_base: no safe velocity command: {result.reason}")
             if now - goal.last_valid_control > self.params.controller_patience:
                 return self._trigger(now, local_pose, f"no safe velocity command for "
                                                       f"{self.params.controller_patience:.1f} s ({result.reason})")
             if not self._plan_still_clear(global_pose):
-                self.state = State.PLANNING  # the plan leads into a new obstacle: re-plan round it
+                # The plan leads into a new obstacle: re-plan round it, still on the controller's
+                # patience (a new plan into the same blockage must not restart it).
+                self.state = State.PLANNING
+                self._replanning_round_block = True
             return StepResult(0.0, 0.0, self.status, self.text, replanned)
         goal.last_valid_control = now
+        self._replanning_round_block = False
         self.local_plan = result.command.trajectory
         return StepResult(result.command.v, result.command.w, self.status, self.text, replanned)
 
@@ -226,7 +241,7 @@ class Navigator:
         self.goal.last_valid_plan = now
         self.global_plan = plan.poses
         self.controller.set_plan(transform_poses(plan.poses, to_local))
-        if self.state == State.PLANNING:
+        if self.state == State.PLANNING and not self._replanning_round_block:
             self.goal.last_valid_control = now
         self.state = State.CONTROLLING
         return True
@@ -293,6 +308,7 @@ class Navigator:
         self._recovery = None
         self.state = State.PLANNING
         self._plan_failed = False   # plan again at once: the recovery may have opened a way
+        self._replanning_round_block = False
         self.goal.last_valid_plan = now
         self.goal.last_valid_control = now
         self.oscillation.reset(now)

@@ -70,6 +70,7 @@ class MoveBaseParams:
     recovery_behavior_enabled: bool = True    # run recoveries; if false, abort when patience runs out
     clearing_rotation_allowed: bool = True    # allow the rotate-in-place recoveries
     conservative_reset_dist: float = 3.0      # m; the first recovery clears obstacles farther than this
+    aggressive_reset_dist: float = 0.0        # m; the later clearing recovery clears sensed obstacles farther than this (0: all; stale marks behind the scanner's field of view would otherwise block every turn)
     shutdown_costmaps: bool = False           # stop costmap updates while there is no goal
     back_off_distance: float = 0.25           # m driven backwards after a bumper contact
     back_off_speed: float = 0.08              # m/s for the back-off
@@ -82,7 +83,7 @@ class MoveBaseParams:
         return _read(cls, get, prefix, {
             "planner_frequency": _NONNEG, "controller_frequency": _POS, "planner_patience": _NONNEG,
             "controller_patience": _NONNEG, "oscillation_timeout": _NONNEG, "oscillation_distance": _NONNEG,
-            "conservative_reset_dist": _NONNEG, "back_off_distance": _NONNEG, "back_off_speed": _POS,
+            "conservative_reset_dist": _NONNEG, "aggressive_reset_dist": _NONNEG, "back_off_distance": _NONNEG, "back_off_speed": _POS,
             "rotation_speed": _POS,
         })
 
@@ -102,12 +103,16 @@ class CostmapParams:
     lethal_cost_threshold: int = 65           # map occupancy (0..100) from which a cell is an obstacle
     obstacle_range: float = 2.5               # m; scan hits up to this range are marked
     raytrace_range: float = 3.0               # m; scan rays clear free space up to this range
+    confirm_range: float = 1.1                # m; scan hits farther than this mark only when the next scan hits the same cell again
+    footprint_clearing_enabled: bool = True   # clear sensed obstacles under the robot's footprint every update
+    mark_single_ray_hits: bool = False        # mark a scan hit no neighbouring ray confirms (false: drop single-ray echoes)
     inflation_radius: float = 0.55            # m; costs fall off out to this distance from obstacles
     cost_scaling_factor: float = 10.0         # 1/m; exponential fall-off of the inflated cost
     robot_radius: float = 0.0                 # m; > 0 = circular robot of this radius instead of the footprint
     footprint_padding: float = 0.01           # m added around the footprint
     range_obstacle_range: float = 1.0         # m; SRF02 echoes up to this range are marked
     range_clear_range: float = 1.5            # m; SRF02 cones clear free space up to this range (or the echo)
+    range_explained_window: float = 0.15      # m; an SRF02 echo this close to a map or scan obstacle in its cone marks nothing (0: always mark)
     range_confirmations: int = 2              # consecutive SRF02 echoes within range_confirm_window before marking
     range_confirm_window: float = 0.1         # m; how close those echoes must agree (droplet echoes do not)
     update_frequency: float = 5.0             # Hz; rate the costmap is re-inflated and published
@@ -118,9 +123,10 @@ class CostmapParams:
         return _read(cls, get, prefix, {
             "width": _POS, "height": _POS, "resolution": _POS,
             "lethal_cost_threshold": (lambda v: 1 <= v <= 100, "must be in 1..100"),
-            "obstacle_range": _NONNEG, "raytrace_range": _NONNEG, "inflation_radius": _NONNEG,
+            "obstacle_range": _NONNEG, "raytrace_range": _NONNEG, "confirm_range": _NONNEG, "inflation_radius": _NONNEG,
             "cost_scaling_factor": _NONNEG, "robot_radius": _NONNEG, "footprint_padding": _NONNEG,
             "range_obstacle_range": _NONNEG, "range_clear_range": _NONNEG, "range_confirm_window": _NONNEG,
+            "range_explained_window": _NONNEG,
             "range_confirmations": (lambda v: v >= 1, "must be >= 1"),
             "update_frequency": _POS, "publish_frequency": _NONNEG,
         })
