@@ -28,6 +28,7 @@ import argparse
 import json
 import math
 import multiprocessing
+import os
 import sys
 import time
 from types import SimpleNamespace
@@ -39,7 +40,7 @@ from shapely.prepared import prep
 from automow_maps.geometry import contains_points, union
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_planning.blade import BladeInterlock, BladeParams, disc_centre
-from automow_planning.plan import Cutter, PlannerParams, obstacles_from_map, plan_mow, reachable_area
+from automow_planning.plan import Cutter, Footprint, PlannerParams, cuttable_area, obstacles_from_map, plan_mow
 from rosshaun_description.dimensions import load_dimensions
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 from rosshaun_sim.simulation import SimConfig, Simulation
@@ -48,6 +49,7 @@ from rosshaun_sim.world import Pose2D, load_world
 CRUISE = 0.30         # [m/s] follower's straight-line speed
 TURN_RATE = 1.2       # [rad/s] largest in-place / steering yaw rate
 PHYSICS_DT = 0.02     # [s] the simulator's largest allowed step, to keep the bench short
+RELAY_LATENCY = 0.1   # [s] cutter_control's decision to the blade relay switching
 
 
 def log(*args):
@@ -96,6 +98,7 @@ class Audit:
         self.cutter = cutter
         self.blade_outside = 0
         self.crossings = 0
+        self.contact_steps = 0
         self.inside = True
         self.path_length = 0.0
         self.blade_travel = 0.0
@@ -104,6 +107,7 @@ class Audit:
 
     def __call__(self, sim):
         p = sim.robot.pose
+        self.contact_steps += int(getattr(sim.robot, "blocked", False))
         if self.last is not None:
             self.path_length += math.hypot(p.x - self.last[0], p.y - self.last[1])
         self.last = (p.x, p.y)
@@ -116,6 +120,8 @@ class Audit:
             c = Point(disc)
             if not (self.cut.contains(c) and self.cut_outline.distance(c) >= self.cutter.radius):
                 self.blade_outside += 1
+                log(f"audit: blade on with the disc at ({disc[0]:.3f}, {disc[1]:.3f}) outside the cut area, "
+                    f"base ({p.x:.3f}, {p.y:.3f}, {p.yaw:.2f}), v {sim.robot.v:.2f}, omega {sim.robot.omega:.2f}")
             if self.last_disc is not None:
                 self.blade_travel += math.hypot(disc[0] - self.last_disc[0], disc[1] - self.last_disc[1])
             self.last_disc = disc
@@ -124,14 +130,19 @@ class Audit:
 
 
 class Blade:
-    """BladeInterlock at cutter_control's rate, from the true pose (ground-truth localization)."""
+    """BladeInterlock at cutter_control's rate, from the true pose (ground-truth localization);
+    each decision reaches the relay RELAY_LATENCY later (state_mux, the serial link and the
+    Mega's loop), which the interlock's look-ahead has to cover."""
 
     def __init__(self, zones, cutter):
         self.params = BladeParams()
         self.interlock = BladeInterlock(zones.cut_area, cutter, self.params)
         self.next_time = 0.0
+        self.pending = []   # (time it reaches the relay, on)
 
     def __call__(self, sim):
+        while self.pending and self.pending[0][0] <= sim.time + 1e-9:
+            sim.blade_on = self.pending.pop(0)[1]
         if sim.time + 1e-9 < self.next_time:
             return
         self.next_time = sim.time + 1.0 / self.params.rate
@@ -139,7 +150,7 @@ class Blade:
         pose = (p.x, p.y, p.yaw)
         decision = self.interlock.decide(sim.time, pose, sim.time, 3, sim.time, 0.0,
                                          velocity=(sim.robot.v, sim.robot.omega))
-        sim.blade_on = decision.on
+        self.pending.append((sim.time + RELAY_LATENCY, decision.on))
 
 
 def wheel_speeds(v, omega, dims):
@@ -170,64 +181,122 @@ class Covered:
         return float(np.count_nonzero(self.grass.cut & self.mask)) * self.cell_area
 
 
-def follow(sim, waypoints, max_time):
-    """Drive base_link through the waypoints: turn in place towards the next one when far off
-    its bearing, else steer proportionally; slow down only where the path turns. A waypoint not
-    reached within 30 s + 10 s/m (path_planner's default goal timeout) is given up; returns how
-    many were."""
+CORNER = 0.5          # [rad] heading change at a waypoint that is taken stopped, turning in place
+ACCEL = 0.5           # [m/s^2] along the path (the steppers follow 0.78 without step loss)
+YAW_ACCEL = 2.5       # [rad/s^2] turning in place
+K_HEADING = 3.0       # [1/s] heading error gain
+K_LATERAL = 25.0      # [1/m^2] lateral error gain (with K_HEADING: critically damped at cruise)
+
+
+def _segments(waypoints):
+    """The base path as (points, headings, lengths, curvatures, stop flags), repeated points
+    dropped. A vertex is a stop where the heading turns by more than CORNER; the curvature of a
+    segment is its end vertices' turning spread over it (a polygonised arc's own curvature)."""
+    pts = [(waypoints[0].x, waypoints[0].y)]
+    for wp in waypoints[1:]:
+        if math.hypot(wp.x - pts[-1][0], wp.y - pts[-1][1]) > 1e-4:
+            pts.append((wp.x, wp.y))
+    pts = np.asarray(pts)
+    d = np.diff(pts, axis=0)
+    headings = np.arctan2(d[:, 1], d[:, 0])
+    lengths = np.hypot(d[:, 0], d[:, 1])
+    turns = np.array([angle_diff(b, a) for a, b in zip(headings[:-1], headings[1:])])
+    stop = np.abs(turns) > CORNER   # stop[k]: at the vertex between segment k and k + 1
+    smooth = np.where(stop, 0.0, turns)
+    curvature = np.zeros(len(lengths))
+    curvature[:-1] += 0.5 * smooth / lengths[:-1]
+    curvature[1:] += 0.5 * smooth / lengths[1:]
+    return pts, headings, lengths, curvature, stop
+
+
+def _turn_in_place(sim, target, deadline):
     dims = sim.dims
+    while sim.time < deadline:
+        err = angle_diff(target, sim.robot.pose.yaw)
+        if abs(err) < 0.02:
+            return True
+        omega = math.copysign(min(TURN_RATE, math.sqrt(2.0 * YAW_ACCEL * abs(err)),
+                                  abs(sim.robot.omega) + YAW_ACCEL * sim.config.physics_dt), err)
+        sim.set_wheel_speeds(*wheel_speeds(0.0, omega, dims))
+        sim.step()
+    return False
+
+
+def follow(sim, waypoints, max_time):
+    """Drive base_link along the waypoints' polyline the way a path-following local planner
+    would (the plan's lane ends are goals, points in between only shape the path): heading and
+    lateral error feedback plus the path's curvature, at cruise speed where straight, slower on
+    arcs (yaw rate <= TURN_RATE), braking to a stop only at vertices that turn by more than
+    CORNER, where it turns in place. A stretch between stops not done within 30 s + 10 s/m
+    (path_planner's default goal timeout) is given up; returns how many were."""
+    dims = sim.dims
+    pts, headings, lengths, curvature, stop = _segments(waypoints)
     given_up = 0
-    for i, wp in enumerate(waypoints):
-        p = sim.robot.pose
-        deadline = min(max_time, sim.time + 30.0 + 10.0 * math.hypot(wp.x - p.x, wp.y - p.y))
-        nxt = waypoints[i + 1] if i + 1 < len(waypoints) else None
-        corner = True
-        if nxt is not None:
-            out = math.atan2(nxt.y - wp.y, nxt.x - wp.x)
-            corner = abs(angle_diff(out, wp.yaw)) > 0.35
-        reach = 0.02 if corner else 0.06
+    n = len(lengths)
+    j = 0
+    while j < n and sim.time < max_time:
+        if not _turn_in_place(sim, headings[j], min(max_time, sim.time + 30.0)):
+            given_up += 1
+        # the stretch: segments j..k, k the last before a stop (or the end)
+        k = j
+        while k < n - 1 and not stop[k]:
+            k += 1
+        stretch = float(lengths[j:k + 1].sum())
+        deadline = min(max_time, sim.time + 30.0 + 10.0 * stretch)
+        seg = j
+        v = max(0.0, sim.robot.v)
         while True:
             if sim.time >= deadline:
                 given_up += 1
-                log(f"follower: waypoint {i} ({wp.x:.2f}, {wp.y:.2f}) not reached, robot at "
+                log(f"follower: stretch to ({pts[k + 1][0]:.2f}, {pts[k + 1][1]:.2f}) not done, robot at "
                     f"({sim.robot.pose.x:.2f}, {sim.robot.pose.y:.2f}); given up")
                 break
             p = sim.robot.pose
-            dx, dy = wp.x - p.x, wp.y - p.y
-            dist = math.hypot(dx, dy)
-            if dist < reach:
+            # project onto the current segment, moving on when past its end
+            while True:
+                a, h, length = pts[seg], headings[seg], lengths[seg]
+                along = (p.x - a[0]) * math.cos(h) + (p.y - a[1]) * math.sin(h)
+                if along < length or seg == k:
+                    break
+                seg += 1
+            lateral = -(p.x - a[0]) * math.sin(h) + (p.y - a[1]) * math.cos(h)
+            remaining = max(0.0, length - along) + float(lengths[seg + 1:k + 1].sum())
+            if remaining < 0.01:
                 break
-            bearing = math.atan2(dy, dx)
-            err = angle_diff(bearing, p.yaw)
-            along = dx * math.cos(p.yaw) + dy * math.sin(p.yaw)
-            if dist < 0.1 and along < 0.0:
-                break  # passed it sideways within tolerance
-            if abs(err) > 0.25 and dist > 0.05:
-                v, omega = 0.0, max(-TURN_RATE, min(TURN_RATE, 3.0 * err))
-            else:
-                v = CRUISE if not corner else min(CRUISE, 0.05 + 1.2 * dist)
-                omega = max(-TURN_RATE, min(TURN_RATE, 4.0 * err))
+            kappa = curvature[seg]
+            v_target = min(CRUISE, math.sqrt(2.0 * ACCEL * remaining) + 0.02)
+            if abs(kappa) > 1e-6:
+                v_target = min(v_target, 0.8 * TURN_RATE / abs(kappa))
+            v = min(v_target, v + ACCEL * sim.config.physics_dt)
+            omega = v * kappa + K_HEADING * angle_diff(h, p.yaw) - K_LATERAL * v * lateral
+            omega = max(-TURN_RATE, min(TURN_RATE, omega))
             sim.set_wheel_speeds(*wheel_speeds(v, omega, dims))
             sim.step()
+        sim.set_wheel_speeds(0.0, 0.0)
+        sim.step()
+        j = k + 1
     sim.set_wheel_speeds(0.0, 0.0)
     sim.step()
     return given_up
 
 
-def planned_run(world, seed, zones, plan, cutter):
+def planned_run(world, seed, zones, cuttable, plan, cutter):
     sim = Simulation(world, config=SimConfig(physics_dt=PHYSICS_DT), seed=seed)
     audit = Audit(zones, cutter)
     sim.add_step_hook(Blade(zones, cutter))
     sim.add_step_hook(audit)
-    covered = Covered(sim, zones.cut_area)
+    covered = Covered(sim, cuttable)
     given_up = follow(sim, plan.waypoints, max_time=4 * 3600.0)
     area = covered.area()
+    if os.environ.get("COVERAGE_BENCH_DUMP"):
+        np.savez_compressed(f"{os.environ['COVERAGE_BENCH_DUMP']}_{seed}.npz", cut=sim.grass.cut, mask=covered.mask,
+                            path=np.asarray(sim.path))
     swept = audit.blade_travel * cutter.diameter
     return {
         "covered": covered.fraction(), "run_time": sim.time, "path_length": audit.path_length,
         "overlap": 1.0 - area / swept if swept > 0 else 0.0, "rate": area / sim.time * 3600.0,
         "blade_outside": audit.blade_outside, "crossings": audit.crossings,
-        "given_up": given_up,
+        "given_up": given_up, "contact_steps": audit.contact_steps,
     }
 
 
@@ -276,7 +345,7 @@ class Kinematic:
             self.grass.lift()
 
 
-def random_bounce(world, seed, zones, cutter, cap_s, dims):
+def random_bounce(world, seed, zones, cuttable, cutter, cap_s, dims):
     """Straight at cruise speed until the safety zone's edge or a bumper hit, then turn in
     place by a random angle (45..180 deg, random side); blade by the same interlock."""
     dt = 0.05
@@ -285,7 +354,7 @@ def random_bounce(world, seed, zones, cutter, cap_s, dims):
     safety = prep(zones.safety)
     interlock = BladeInterlock(zones.cut_area, cutter, BladeParams())
     audit = Audit(zones, cutter)
-    covered = Covered(robot, zones.cut_area)
+    covered = Covered(robot, cuttable)
     times = {0.95: None, 0.99: None}
     next_check = next_blade = 0.0
     turn_left = 0.0
@@ -333,32 +402,38 @@ class _KinematicView:
 
 
 def setup(world_name):
-    """World, cutter, zones and the plan (deterministic: every worker computes the same)."""
+    """World, cutter, zones, the cuttable part of the cut area and the plan (deterministic: every
+    worker computes the same)."""
     world = load_world(world_name)
     dims = load_dimensions()
     cutter = Cutter.from_dimensions(dims)
+    footprint = Footprint.from_dimensions(dims)
     zones = zones_of(world)
     obstacles = obstacles_from_map(static_map(world, dims))
+    params = PlannerParams()
+    cuttable = cuttable_area(zones.cut_area, obstacles, cutter, footprint, params.body_clearance)
     start = world.start_pose
     t0 = time.time()
-    plan = plan_mow(zones.safety, zones.cut_area, cutter, PlannerParams(), obstacles,
-                    start=disc_centre((start.x, start.y, start.yaw), cutter))
-    log(f"plan: {len(plan.waypoints)} waypoints, {plan.n_lanes} lanes, {plan.n_cells} cells, angle "
-        f"{math.degrees(plan.lane_angle):.0f} deg, disc path {plan.length:.1f} m, planned in {time.time() - t0:.1f} s; "
-        f"cut area {zones.cut_area.area:.1f} m^2, reachable {reachable_area(plan.domain, cutter).area:.1f} m^2")
-    return world, dims, cutter, zones, plan
+    plan = plan_mow(zones.safety, zones.cut_area, cutter, params, obstacles,
+                    start=disc_centre((start.x, start.y, start.yaw), cutter), footprint=footprint)
+    log(f"plan: {len(plan.waypoints)} waypoints, {plan.n_lanes} lanes, {plan.n_cells} cells, {plan.islands} island "
+        f"rings ({plan.islands_skipped} islands skipped), angle {math.degrees(plan.lane_angle):.0f} deg, disc path "
+        f"{plan.length:.1f} m, planned in {time.time() - t0:.1f} s; cut area {zones.cut_area.area:.1f} m^2, "
+        f"cuttable {cuttable.area:.1f} m^2")
+    return world, dims, cutter, zones, cuttable, plan
 
 
 def run_job(kind, seed, world_name, random_cap_s):
-    world, dims, cutter, zones, plan = setup(world_name)
+    world, dims, cutter, zones, cuttable, plan = setup(world_name)
     t0 = time.time()
     if kind == "planned":
-        r = planned_run(world, seed, zones, plan, cutter)
+        r = planned_run(world, seed, zones, cuttable, plan, cutter)
         log(f"planned seed {seed}: covered {r['covered']:.4f}, {r['run_time']:.0f} s, {r['path_length']:.0f} m, "
             f"overlap {r['overlap']:.3f}, rate {r['rate']:.0f} m^2/h, blade outside {r['blade_outside']}, "
-            f"crossings {r['crossings']}, waypoints given up {r['given_up']} ({time.time() - t0:.0f} s wall)")
+            f"crossings {r['crossings']}, stretches given up {r['given_up']}, steps in contact with an obstacle "
+            f"{r['contact_steps']} ({time.time() - t0:.0f} s wall)")
         return r
-    b = random_bounce(world, seed, zones, cutter, random_cap_s, dims)
+    b = random_bounce(world, seed, zones, cuttable, cutter, random_cap_s, dims)
     log(f"random seed {seed}: t95 {b['t95']}, t99 {b['t99']}, covered {b['covered']:.4f} after "
         f"{b['time']:.0f} s, blade outside {b['blade_outside']}, crossings {b['crossings']} "
         f"({time.time() - t0:.0f} s wall)")

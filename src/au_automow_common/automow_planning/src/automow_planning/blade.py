@@ -38,8 +38,8 @@ class BladeParams:
     pose_timeout: float = 0.5            # ~pose_timeout [s]: older robot pose -> blade off
     status_timeout: float = 1.0          # ~status_timeout [s]: older ardu_status -> blade off
     covariance_timeout: float = 30.0     # ~covariance_timeout [s]: older amcl_pose -> blade off
-    rate: float = 5.0                    # ~rate [Hz]: decisions sent to state_mux (timeout 1.5 s)
-    lookahead: float = 0.3               # ~lookahead [s]: the disc must stay inside this far ahead
+    rate: float = 20.0                   # ~rate [Hz]: decisions sent to state_mux (timeout 1.5 s)
+    lookahead: float = 0.2               # ~lookahead [s]: the disc must stay inside this far ahead
 
     _RANGES = {"max_position_variance": (1e-6, 100.0), "pose_timeout": (0.01, 10.0), "lookahead": (0.0, 5.0),
                "status_timeout": (0.01, 10.0), "covariance_timeout": (0.1, 3600.0), "rate": (1.0, 100.0)}

@@ -9,6 +9,55 @@ happened; the mission answers what to do next::
     >>> m.report(reached=False), m.current(), m.skipped
     ('skip', 'b', [0])
 """
+import math
+from typing import NamedTuple
+
+
+class Goal(NamedTuple):
+    """A move_base goal: ``stop`` goals must be reached (the robot turns in place or the plan
+    ends there); the others only shape a smooth stretch (an arc, a ring) and the next goal is
+    sent as soon as the robot is near, so it drives through without stopping."""
+
+    waypoint: object
+    stop: bool
+
+
+def select_goals(waypoints, min_spacing=0.4, corner=0.5):
+    """The plan's waypoints thinned to move_base goals: every stop (a heading change over
+    ``corner`` rad, a turn in place on the spot, the end) and every lane end are kept; on smooth
+    stretches one point each ``min_spacing`` metres of path, enough for the global planner to
+    follow the plan's arcs instead of cutting them. Lane interiors carry no points at all."""
+    goals = []
+    travelled = 0.0
+    n = len(waypoints)
+    for i, wp in enumerate(waypoints):
+        if i > 0:
+            travelled += math.hypot(wp.x - waypoints[i - 1].x, wp.y - waypoints[i - 1].y)
+        if i == 0:
+            continue  # the robot starts near the first point; it is the way-in of the first stretch
+        stop = i == n - 1
+        if not stop:
+            nxt = waypoints[i + 1]
+            out_len = math.hypot(nxt.x - wp.x, nxt.y - wp.y)
+            prev = waypoints[i - 1]
+            in_len = math.hypot(wp.x - prev.x, wp.y - prev.y)
+            if out_len < 1e-6 or in_len < 1e-6:
+                stop = True   # the robot turns on the spot here
+            else:
+                h_in = math.atan2(wp.y - prev.y, wp.x - prev.x)
+                h_out = math.atan2(nxt.y - wp.y, nxt.x - wp.x)
+                stop = abs(math.atan2(math.sin(h_out - h_in), math.cos(h_out - h_in))) > corner
+        lane_end = wp.kind == "lane"
+        if stop or lane_end or travelled >= min_spacing:
+            if goals and not stop and not lane_end and _same_pose(goals[-1].waypoint, wp):
+                continue
+            goals.append(Goal(wp, stop))
+            travelled = 0.0
+    return goals
+
+
+def _same_pose(a, b):
+    return math.hypot(a.x - b.x, a.y - b.y) < 1e-6
 
 
 class Mission:

@@ -30,12 +30,16 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 from shapely.geometry import LineString, Point, Polygon
+from shapely.ops import nearest_points
 from shapely.prepared import prep
 
 from automow_maps.geometry import contains_points, grow, polygons_of, rings_of, shrink, union
+from rosshaun_description.dimensions import load_dimensions
 
 # Safety margin kept from the domain's edge by everything the planner emits, against round-off.
 EDGE_EPS = 1e-3
+U_TURN_SEGMENTS = 12   # chords of the half circle between two lanes (15 degrees each)
+CORNER_SPLIT = 0.5     # [rad] a turn sharper than this is a stop to turn in place (see _split_corners)
 
 
 class PlanError(ValueError):
@@ -65,18 +69,18 @@ def read_ranged_params(cls, get):
 class PlannerParams:
     """path_planner's plan parameters. ``from_params(get)`` reads and validates them."""
 
-    overlap: float = 0.05             # ~overlap [m]: lane spacing = cutter diameter - overlap
+    overlap: float = 0.03             # ~overlap [m]: lane spacing = cutter diameter - overlap
     perimeter_laps: int = 1           # ~perimeter_laps: rings along the edges before the lanes
-    obstacle_clearance: float = 0.50  # ~obstacle_clearance [m]: base_link to an occupied map cell
+    body_clearance: float = 0.05      # ~body_clearance [m]: robot outline to an occupied map cell
     occupied_threshold: int = 65      # ~occupied_threshold: map cells >= this are obstacles
     angle_step_deg: float = 5.0       # ~angle_step_deg [deg]: lane directions tried
     turn_cost_m: float = 2.0          # ~turn_cost_m [m]: a turn costs as much as this much driving
     transit_resolution: float = 0.10  # ~transit_resolution [m]: grid of the transit router
-    simplify_tolerance: float = 0.01  # ~simplify_tolerance [m]: lap rings thinned to this
-    tracking_margin: float = 0.02     # ~tracking_margin [m]: disc kept this far inside the cut area
+    simplify_tolerance: float = 0.002  # ~simplify_tolerance [m]: lap rings thinned to this
+    tracking_margin: float = 0.002     # ~tracking_margin [m]: disc kept this far inside the cut area
 
     _RANGES = {
-        "overlap": (0.0, 1.0), "perimeter_laps": (0, 20), "obstacle_clearance": (0.0, 5.0),
+        "overlap": (0.0, 1.0), "perimeter_laps": (0, 20), "body_clearance": (0.0, 2.0),
         "occupied_threshold": (1, 100), "angle_step_deg": (0.5, 90.0), "turn_cost_m": (0.0, 100.0),
         "transit_resolution": (0.01, 1.0), "simplify_tolerance": (0.0, 0.5), "tracking_margin": (0.0, 0.5),
     }
@@ -108,6 +112,33 @@ class Cutter:
 
 
 @dataclass(frozen=True)
+class Footprint:
+    """The robot's outline around base_link: the chassis box and the bumper bar (from
+    rosshaun_description), as the corners of their union's bounding box."""
+
+    front: float        # [m] furthest point ahead of base_link (bumper face or chassis front)
+    rear: float         # [m] furthest point behind base_link (positive)
+    half_width: float   # [m] half the widest part across
+
+    @property
+    def turn_radius(self) -> float:
+        """Radius of the circle the body sweeps turning in place about base_link."""
+        return max(math.hypot(self.front, self.half_width), math.hypot(self.rear, self.half_width))
+
+    def overhang(self, cutter: Cutter) -> float:
+        """How far the body reaches beyond the blade disc at its nearest side: the closest the
+        disc's edge can come to an obstacle the body must not touch."""
+        r = cutter.radius
+        return min(self.front - (cutter.x + r), self.rear + (cutter.x - r), self.half_width - (abs(cutter.y) + r))
+
+    @classmethod
+    def from_dimensions(cls, dims):
+        ch = dims.chassis
+        return cls(front=max(ch.x + ch.length / 2, dims.bumper.x), rear=ch.length / 2 - ch.x,
+                   half_width=max(ch.width / 2, dims.bumper.width / 2))
+
+
+@dataclass(frozen=True)
 class Waypoint:
     """A base_link goal in the map frame; ``kind`` is lap, lane, turn or transit (how the robot
     gets *to* it)."""
@@ -127,6 +158,8 @@ class Plan:
     spacing: float
     n_cells: int
     n_lanes: int
+    islands: int = 0                       # rings driven around obstacle islands
+    islands_skipped: int = 0               # islands whose hugging ring does not fit
 
     @property
     def length(self) -> float:
@@ -157,7 +190,9 @@ def obstacles_from_map(grid, threshold=65):
 def mow_domain(safety, cut_area, cutter: Cutter, obstacles=None, obstacle_clearance=0.0, tracking_margin=0.0):
     """Where the disc centre may go so that the disc lies ``tracking_margin`` inside
     ``cut_area`` (so small path-following errors do not trip the blade interlock), base_link in
-    ``safety`` and base_link ``obstacle_clearance`` away from ``obstacles``, for any heading."""
+    ``safety`` and base_link ``obstacle_clearance`` away from ``obstacles``, for any heading.
+    With ``obstacle_clearance`` = the footprint's turn radius + body clearance the robot can turn
+    in place anywhere in it; the ground closer to obstacles is left to ``island_laps``."""
     domain = shrink(cut_area, cutter.radius + tracking_margin + EDGE_EPS)
     domain = domain.intersection(shrink(safety, cutter.offset + EDGE_EPS))
     if obstacles is not None and not obstacles.is_empty:
@@ -167,6 +202,16 @@ def mow_domain(safety, cut_area, cutter: Cutter, obstacles=None, obstacle_cleara
         raise PlanError("the cut area leaves no room for the blade disc (lawn too small or "
                         "offsets, clearance or cutter too large)")
     return domain
+
+
+def cuttable_area(cut_area, obstacles, cutter: Cutter, footprint: Footprint, body_clearance):
+    """The cut area minus the ground the blade cannot physically reach: around each map obstacle
+    (a trunk, the shrub) the body keeps ``body_clearance``, and the disc sits under the body at
+    least ``footprint.overhang(cutter)`` from its outline (0.08 m at the sides for Rosshaun), so
+    the ring that wide around every obstacle stays uncut whatever the plan."""
+    if obstacles is None or obstacles.is_empty:
+        return cut_area
+    return union([cut_area.difference(grow(obstacles, footprint.overhang(cutter) + body_clearance))])
 
 
 def reachable_area(domain, cutter: Cutter):
@@ -201,6 +246,215 @@ def perimeter_laps(domain, spacing, laps, tolerance):
     return rings, lane_area
 
 
+# --- 2b. laps around obstacle islands --------------------------------------------------------
+
+def _resampled_ring(ring, step):
+    """A closed ring as evenly spaced points about ``step`` apart, counter-clockwise, open (the
+    first point not repeated)."""
+    ring = LineString(ring)
+    n = max(12, int(math.ceil(ring.length / step)))
+    pts = np.array([ring.interpolate(ring.length * i / n).coords[0] for i in range(n)])
+    x, y = pts[:, 0], pts[:, 1]
+    if np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y) < 0.0:
+        pts = pts[::-1]
+    return pts
+
+
+@dataclass
+class IslandLap:
+    """One ring of base_link positions around an obstacle island (or an arc of it), and the ways
+    to drive it: each option a disc-centre polyline that starts and ends inside the mow domain,
+    with the robot's heading at the ring's points."""
+
+    options: List[Tuple[List[Tuple[float, float]], dict]]   # (disc points, {disc point: yaw})
+
+
+class _BaseCheck:
+    """Where base_link may be: in the safety zone with the body ``clearance`` off every obstacle
+    (the body's side, for a robot driving along the ring)."""
+
+    def __init__(self, safety, obstacles, distance):
+        self._safety = prep(safety)
+        self._obstacles = obstacles
+        self._distance = distance
+
+    def point_ok(self, p):
+        return self._safety.contains(Point(p)) and self._obstacles.distance(Point(p)) >= self._distance - EDGE_EPS
+
+    def line_ok(self, a, b):
+        line = LineString([a, b])
+        return self._safety.contains(line) and self._obstacles.distance(line) >= self._distance - EDGE_EPS
+
+
+def island_laps(obstacles, domain, safety, cutter: Cutter, footprint: Footprint, spacing, body_clearance,
+                step=0.04):
+    """Rings around every map obstacle inside the lawn (a trunk, a shrub) that the mow domain
+    keeps away from: ring 0 with the body's side ``body_clearance`` off the obstacle's convex hull,
+    further rings one ``spacing`` out each, until the disc meets what the domain reaches. The
+    robot turns in place only inside the domain: it enters a ring along the ring's tangent from
+    there and leaves along the tangent until back in it (turning in place near the obstacle
+    would swing the bumper into it). A ring the safety zone cuts is driven as arcs, each with
+    such leads where they exist. Returns (laps, islands without any ring 0 way)."""
+    if obstacles is None or obstacles.is_empty:
+        return [], 0
+    turn_clear = footprint.turn_radius + body_clearance
+    domain_reach = turn_clear + cutter.offset - cutter.radius   # nearest ground the domain's disc cuts
+    side = footprint.half_width + body_clearance
+    n_rings = max(1, int(math.ceil((domain_reach - cutter.radius - side) / spacing - 1e-9)) + 1)
+    inner = shrink(domain, 2 * EDGE_EPS)
+    inside = prep(shrink(domain, EDGE_EPS))
+    check = _BaseCheck(safety, obstacles, side)
+    laps, skipped = [], 0
+    for component in polygons_of(obstacles):
+        hull = component.convex_hull
+        if not hull.within(safety):
+            continue   # walls and fences at the lawn's edge are no islands: the edge laps follow them
+        for k in range(n_rings):
+            ring = _resampled_ring(grow(hull, side + k * spacing).exterior.coords, step)
+            tangents = np.roll(ring, -1, axis=0) - np.roll(ring, 1, axis=0)
+            tangents /= np.hypot(tangents[:, 0], tangents[:, 1])[:, None]
+            ok = np.array([check.point_ok(p) for p in ring])
+            # Out at the turn radius the robot may turn in place on the ring: it hops straight
+            # between the ring and the nearest domain point instead of along the tangents.
+            leads = (_HopLeads(inner, cutter, check, obstacles, turn_clear)
+                     if side + k * spacing >= turn_clear else _TangentLeads(cutter, check, inside))
+            if ok.all():
+                options = _closed_tours(ring, tangents, cutter, leads)
+            else:
+                options = []
+                for run in _true_runs(ok):
+                    for order in (run, run[::-1]):
+                        tour = _open_tour(ring[order], tangents[order] * (1 if order is run else -1), cutter, leads)
+                        if tour is not None:
+                            options.append(tour)
+            if options:
+                laps.append(IslandLap(options))
+            elif k == 0:
+                skipped += 1
+    return laps, skipped
+
+
+def _true_runs(mask):
+    """Index runs of consecutive True in a cyclic boolean array (a run may wrap around)."""
+    n = len(mask)
+    if mask.all():
+        return [list(range(n))]
+    start = int(np.flatnonzero(~mask)[0])
+    runs, run = [], []
+    for j in range(1, n + 1):
+        i = (start + j) % n
+        if mask[i]:
+            run.append(i)
+        elif run:
+            runs.append(run)
+            run = []
+    if run:
+        runs.append(run)
+    return runs
+
+
+def _discs(base, tangents, cutter):
+    return base + cutter.x * tangents + cutter.y * np.stack([-tangents[:, 1], tangents[:, 0]], axis=1)
+
+
+def _open_tour(base, tangents, cutter, leads):
+    """An arc of base points driven in their order, facing along ``tangents``, with the ways in
+    and out from ``leads``: (disc points, {disc point: yaw}), or None if there is no way."""
+    if len(base) < 3:
+        return None
+    lead_in = leads.way_in(base[0], tangents[0])
+    lead_out = leads.way_out(base[-1], tangents[-1])
+    if lead_in is None or lead_out is None:
+        return None
+    discs = _discs(base, tangents, cutter)
+    yaws = {tuple(d): math.atan2(t[1], t[0]) for d, t in zip(discs, tangents)}
+    for pts, lead_yaws in (lead_in, lead_out):
+        yaws.update(lead_yaws)
+    return lead_in[0] + [tuple(d) for d in discs] + lead_out[0], yaws
+
+
+def _closed_tours(ring, tangents, cutter, leads, candidates=16):
+    """Ways to drive a whole ring (counter-clockwise): in at one of ``candidates`` vertices,
+    once around, out there again."""
+    n = len(ring)
+    tours = []
+    for i in range(0, n, max(1, n // candidates)):
+        order = [(i + j) % n for j in range(n + 1)]
+        tour = _open_tour(ring[order], tangents[order], cutter, leads)
+        if tour is not None:
+            tours.append(tour)
+    return tours
+
+
+def _disc_at(base, heading, cutter):
+    return (base[0] + cutter.x * heading[0] - cutter.y * heading[1],
+            base[1] + cutter.x * heading[1] + cutter.y * heading[0])
+
+
+class _TangentLeads:
+    """In and out along the ring's tangent, from and to the first point whose disc is in the
+    domain (the robot must not turn in place on the ring)."""
+
+    def __init__(self, cutter, check, inside, max_lead=2.0):
+        self._cutter, self._check, self._inside, self._max = cutter, check, inside, max_lead
+
+    def _lead(self, base, direction, heading):
+        for length in np.arange(0.05, self._max, 0.05):
+            p = base + length * direction
+            disc = _disc_at(p, heading, self._cutter)
+            if not self._check.point_ok(p):
+                return None
+            if self._inside.contains(Point(disc)):
+                return disc if self._check.line_ok(tuple(base), tuple(p)) else None
+        return None
+
+    def way_in(self, base, tangent):
+        disc = self._lead(base, -tangent, tangent)
+        return None if disc is None else ([disc], {})
+
+    def way_out(self, base, tangent):
+        disc = self._lead(base, tangent, tangent)
+        return None if disc is None else ([disc], {})
+
+
+class _HopLeads:
+    """Straight between the ring point and the nearest domain point, turning in place on the
+    ring (allowed where it is at least the turn radius plus clearance off every obstacle)."""
+
+    def __init__(self, inner, cutter, check, obstacles, turn_clear):
+        self._inner, self._cutter, self._check = inner, cutter, check
+        self._obstacles, self._turn_clear = obstacles, turn_clear
+
+    def _hop(self, base):
+        if self._obstacles.distance(Point(base)) < self._turn_clear - EDGE_EPS:
+            return None
+        q = np.asarray(nearest_points(self._inner, Point(base))[0].coords[0])
+        d = base - q
+        if np.hypot(*d) < 1e-6:
+            return None
+        h = d / np.hypot(*d)
+        far_base = q - self._cutter.offset * h   # where base_link is with the disc on q
+        if not self._check.line_ok(tuple(far_base), tuple(base)):
+            return None
+        return tuple(q), h
+
+    def way_in(self, base, tangent):
+        hop = self._hop(base)
+        if hop is None:
+            return None
+        q, h = hop   # drive from q towards the ring facing h, turn on the ring
+        near = _disc_at(base, h, self._cutter)
+        return [q, near], {near: math.atan2(h[1], h[0])}
+
+    def way_out(self, base, tangent):
+        hop = self._hop(base)
+        if hop is None:
+            return None
+        q, h = hop   # turn on the ring to face away from it, drive to q
+        near = _disc_at(base, -h, self._cutter)
+        return [near, q], {near: math.atan2(-h[1], -h[0])}
+
+
 # --- 3. lanes --------------------------------------------------------------------------------
 
 def _rotate(xy, angle):
@@ -211,19 +465,20 @@ def _rotate(xy, angle):
 
 def lanes(area, angle, spacing):
     """Lane segments over ``area`` along direction ``angle``: a list per line (in sweep order)
-    of (t0, t1) intervals along the lane, with the line's offset ``v``; lines ``spacing`` apart,
-    the first half a spacing inside the area. Works in the frame rotated by -angle."""
+    of (t0, t1) intervals along the lane, with the line's offset ``v``; lines at most ``spacing``
+    apart (evenly spread over the area's width), the first half a step inside the area. Works in the frame rotated by -angle."""
     if area.is_empty:
         return []
     local = [_rotate(np.asarray(r), -angle) for r in rings_of(area)]
     v_min = min(r[:, 1].min() for r in local)
     v_max = max(r[:, 1].max() for r in local)
-    n = int(math.floor((v_max - v_min) / spacing - 0.5)) + 1
+    # Lines evenly spread, at most ``spacing`` apart, the outer ones half that inside: so the
+    # strip between the last line and the lap around the area is never wider than a spacing.
+    n = max(1, int(math.ceil((v_max - v_min) / spacing - 1e-9)))
+    step = (v_max - v_min) / n
+    offsets = [v_min + step * (k + 0.5) for k in range(n)]
     lines = []
-    for k in range(max(n, 0)):
-        v = v_min + spacing * (k + 0.5)
-        if v >= v_max:
-            break
+    for v in offsets:
         crossings = []
         for r in local:
             y0, y1 = r[:-1, 1], r[1:, 1]
@@ -404,11 +659,54 @@ class TransitRouter:
 
 # --- putting it together ---------------------------------------------------------------------
 
-def _to_waypoints(points, kinds, cutter: Cutter):
+def _split_corners(points, kinds, threshold, fixed_yaw, cutter: Cutter, inside, rejoin=0.4):
+    """Every vertex where the path turns by more than ``threshold`` twice: the robot stops there
+    and turns in place, and ``_to_waypoints`` places it once for the way in and once for the way
+    out, so the disc is on both segments' lines (not cutting the corner short). Where the short
+    hop between the two would swing the disc out of the domain (``inside`` false; a convex
+    corner at the lawn's edge), the robot only turns on the spot instead and the disc rejoins
+    the next segment's line ``rejoin`` metres on (one more point there), leaving a thin wedge
+    uncut. Points in ``fixed_yaw`` (their heading is known) stay as they are."""
+    out_pts, out_kinds = points[:1], kinds[:1]
+    for i in range(1, len(points)):
+        out_pts.append(points[i])
+        out_kinds.append(kinds[i])
+        if i + 1 >= len(points):
+            continue
+        a, b, c = points[i - 1], points[i], points[i + 1]
+        if b in fixed_yaw or a == b or b == c:
+            continue
+        h0, h1 = math.atan2(b[1] - a[1], b[0] - a[0]), math.atan2(c[1] - b[1], c[0] - b[0])
+        if abs(math.atan2(math.sin(h1 - h0), math.cos(h1 - h0))) <= threshold:
+            continue
+        base_in = _base_at(b, h0, cutter)
+        base_out = _base_at(b, h1, cutter)
+        hop = math.atan2(base_out[1] - base_in[1], base_out[0] - base_in[0])
+        if all(inside(_disc_at(p, (math.cos(hop), math.sin(hop)), cutter)) for p in (base_in, base_out)):
+            out_pts.append(points[i])
+            out_kinds.append("turn")
+            continue
+        fixed_yaw[b] = h0
+        length = math.hypot(c[0] - b[0], c[1] - b[1])
+        if length > 1.5 * rejoin:
+            out_pts.append((b[0] + rejoin * math.cos(h1), b[1] + rejoin * math.sin(h1)))
+            out_kinds.append(kinds[i + 1])
+    return out_pts, out_kinds
+
+
+def _base_at(disc, heading, cutter: Cutter):
+    c, s = math.cos(heading), math.sin(heading)
+    return disc[0] - (c * cutter.x - s * cutter.y), disc[1] - (s * cutter.x + c * cutter.y)
+
+
+def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
     """base_link waypoints for the disc path ``points``: at each point the robot faces along one
-    of its two segments - a lane if either is one, else the longer - and base = disc - R(yaw) *
-    offset, so each lane starts and ends with the disc on its line. The domain was shrunk by
-    the offset, so every such base lies in the safety zone."""
+    of its two segments - a lane if either is one, else their bisector; at a repeated point (a
+    corner, see ``_split_corners``) the first copy along the way in, the second along the way
+    out - and base = disc - R(yaw) * offset, so each lane starts and ends with the disc on its
+    line. The domain was shrunk by the offset, so every such base lies in the safety zone.
+    ``fixed_yaw`` (point -> yaw) overrides this for points whose heading is known (rings)."""
+    fixed_yaw = fixed_yaw or {}
     wps = []
     n = len(points)
     for i, (x, y) in enumerate(points):
@@ -419,7 +717,21 @@ def _to_waypoints(points, kinds, cutter: Cutter):
         if i + 1 < n:
             d = (points[i + 1][0] - x, points[i + 1][1] - y)
             candidates.append((kinds[i + 1] == "lane", math.hypot(*d), d))
-        dx, dy = max(candidates, key=lambda c: c[:2])[2] if candidates else (1.0, 0.0)
+        repeated = (i + 1 < n and points[i + 1] == points[i]) or (i > 0 and points[i - 1] == points[i])
+        if (x, y) in fixed_yaw and not repeated:
+            candidates = [(True, 1.0, (math.cos(fixed_yaw[(x, y)]), math.sin(fixed_yaw[(x, y)])))]
+        elif i + 1 < n and points[i + 1] == points[i] and i > 0:
+            candidates = candidates[:1]                       # corner, way in
+        elif i > 0 and points[i - 1] == points[i] and i + 1 < n:
+            candidates = candidates[1:]                       # corner, way out
+        if len(candidates) == 2 and not (candidates[0][0] or candidates[1][0]) and min(candidates[0][1], candidates[1][1]) > 0:
+            # a smooth bend (an arc, a ring): face the bisector, so the base path is as smooth
+            dx = sum(c[2][0] / c[1] for c in candidates)
+            dy = sum(c[2][1] / c[1] for c in candidates)
+            if math.hypot(dx, dy) < 1e-6:
+                dx, dy = max(candidates, key=lambda c: c[:2])[2]
+        else:
+            dx, dy = max(candidates, key=lambda c: c[:2])[2] if candidates else (1.0, 0.0)
         yaw = math.atan2(dy, dx)
         c, s = math.cos(yaw), math.sin(yaw)
         wps.append(Waypoint(x - (c * cutter.x - s * cutter.y), y - (s * cutter.x + c * cutter.y), yaw, kinds[i]))
@@ -432,27 +744,76 @@ def _nearest_ring_start(ring, p):
     return [tuple(q) for q in np.vstack([pts[i:], pts[:i], pts[i:i + 1]])]
 
 
+def _u_turn(a, b, heading_sign, cutter: Cutter):
+    """The way in the lane frame from lane end ``a`` to the next lane's start ``b`` (disc
+    centres, one spacing across), driven without stopping: base_link goes straight on to the
+    farther end, a half circle of half a spacing, straight back. Planned for base_link (the disc,
+    ahead of it, cannot follow a tight arc itself: its heading would not be the robot's).
+    Returns [(disc point, yaw, base point)] after ``a``, ending at ``b``."""
+    h_a = 0.0 if heading_sign > 0 else math.pi
+    h_b = h_a + math.pi
+
+    def base_of(p, h):
+        c, s = math.cos(h), math.sin(h)
+        return p[0] - (c * cutter.x - s * cutter.y), p[1] - (s * cutter.x + c * cutter.y)
+
+    def disc_of(p, h):
+        c, s = math.cos(h), math.sin(h)
+        return p[0] + c * cutter.x - s * cutter.y, p[1] + s * cutter.x + c * cutter.y
+
+    ba, bb = base_of(a, h_a), base_of(b, h_b)
+    xe = max(ba[0], bb[0]) if heading_sign > 0 else min(ba[0], bb[0])
+    vm, radius = 0.5 * (ba[1] + bb[1]), 0.5 * abs(bb[1] - ba[1])
+    out = []
+    if not math.isclose(xe, ba[0], abs_tol=1e-9):
+        out.append(((xe, ba[1]), h_a))
+    for phi in np.linspace(0.0, math.pi, U_TURN_SEGMENTS + 1)[1:]:
+        p = (xe + heading_sign * radius * math.sin(phi), vm + (ba[1] - vm) * math.cos(phi))
+        heading = math.atan2(-(ba[1] - vm) * math.sin(phi), heading_sign * radius * math.cos(phi))
+        out.append((p, heading))
+    out[-1] = ((xe, bb[1]), h_b)
+    if not math.isclose(xe, bb[0], abs_tol=1e-9):
+        out.append((bb, h_b))
+    return [(disc_of(p, h), h, p) for p, h in out]
+
+
+def turn_start_base(disc, heading_sign, cutter: Cutter):
+    """base_link at a lane's end in the lane frame (facing along the lane)."""
+    return (disc[0] - heading_sign * cutter.x, disc[1] - heading_sign * cutter.y)
+
+
 def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = PlannerParams(),
-             obstacles=None, start=None):
+             obstacles=None, start=None, footprint: Footprint = None):
     """The full plan from the safety zone and cut area (shapely areas), optional obstacle
-    polygons (e.g. ``obstacles_from_map``) and the robot's start (disc centre; default: anywhere)."""
+    polygons (e.g. ``obstacles_from_map``), the robot's start (disc centre; default: anywhere)
+    and its footprint (default: rosshaun_description's)."""
     spacing = cutter.diameter - params.overlap
     if spacing <= 0.0:
         raise PlanError(f"~overlap ({params.overlap} m) must be below the cutter diameter ({cutter.diameter} m)")
-    domain = mow_domain(zones_safety, zones_cut, cutter, obstacles, params.obstacle_clearance,
+    if footprint is None:
+        footprint = Footprint.from_dimensions(load_dimensions())
+    domain = mow_domain(zones_safety, zones_cut, cutter, obstacles, footprint.turn_radius + params.body_clearance,
                         params.tracking_margin)
     router = TransitRouter(domain, params.transit_resolution)
-    rings, lane_area = perimeter_laps(domain, spacing, params.perimeter_laps, params.simplify_tolerance)
+    rings, lapped = perimeter_laps(domain, spacing, params.perimeter_laps, params.simplify_tolerance)
+    # Lanes lie a spacing inside the last lap and end half a spacing plus the disc's lead short
+    # of it, so that base_link's U-turns between them stay inside it (the disc swings out
+    # beyond, over the lap's swath).
+    lane_area = union([shrink(lapped, spacing / 2)]) if rings else lapped
+    end_trim = cutter.offset if rings else 0.0
+    islands, islands_skipped = island_laps(obstacles, domain, zones_safety, cutter, footprint, spacing,
+                                           params.body_clearance)
     angle = choose_angle(lane_area, spacing, params.angle_step_deg, params.turn_cost_m) if not lane_area.is_empty else 0.0
 
     path, kinds = [], []
+    fixed_yaw = {}
 
     def go_to(p, kind_if_far):
         """Join the path to point ``p`` by a collision-free transit."""
         if not path:
             path.append(tuple(p))
             kinds.append(kind_if_far)
-            return
+            return True
         route = router.route(path[-1], p)
         if route is None:
             return False
@@ -462,20 +823,29 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         return True
 
     here = tuple(start) if start is not None else None
-    remaining = list(rings)
+    # Laps first (the lawn's edges and the islands), nearest first; each option a polyline.
+    remaining = [("ring", r) for r in rings] + [("island", lap) for lap in islands]
     while remaining:
-        ref = here if here is not None else remaining[0][0]
-        ring = min(remaining, key=lambda r: Point(ref).distance(LineString(r)))
-        remaining.remove(ring)
-        ordered = _nearest_ring_start(ring, ref)
-        if go_to(ordered[0], "transit") is False:
+        ref = here if here is not None else (remaining[0][1][0] if remaining[0][0] == "ring"
+                                             else remaining[0][1].options[0][0][0])
+
+        def options(item):
+            kind, what = item
+            return [(_nearest_ring_start(what, ref), {})] if kind == "ring" else what.options
+
+        item, (pts, yaws) = min(((it, o) for it in remaining for o in options(it)),
+                                key=lambda c: math.hypot(c[1][0][0][0] - ref[0], c[1][0][0][1] - ref[1]))
+        remaining.remove(item)
+        if not go_to(pts[0], "transit"):
             continue
-        for q in ordered[1:]:
-            path.append(q)
+        fixed_yaw.update(yaws)
+        for q in pts[1:]:
+            path.append(tuple(q))
             kinds.append("lap")
         here = path[-1]
 
-    cells = decompose(lanes(lane_area, angle, spacing))
+    cells = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs if t1 - t0 > 2 * end_trim + EDGE_EPS])
+                       for v, segs in lanes(lane_area, angle, spacing)])
     n_lanes = sum(len(c) for c in cells)
     todo = list(range(len(cells)))
     while todo:
@@ -484,29 +854,74 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         for ci in todo:
             for rev in (False, True):
                 for right in (False, True):
-                    pts = _rotate(_zigzag(cells[ci], rev, right), angle)
-                    options.append((math.hypot(pts[0][0] - ref[0], pts[0][1] - ref[1]), ci, pts))
-        _, ci, pts = min(options, key=lambda o: o[0])
+                    local = _zigzag(cells[ci], rev, right)
+                    pts = _rotate(local, angle)
+                    options.append((math.hypot(pts[0][0] - ref[0], pts[0][1] - ref[1]), ci, local))
+        _, ci, local = min(options, key=lambda o: o[0])
         todo.remove(ci)
-        pts = [tuple(p) for p in pts]
-        if go_to(pts[0], "transit") is False:
+        pts = [tuple(p) for p in _rotate(local, angle)]
+        if not go_to(pts[0], "transit"):
             continue
         for k in range(1, len(pts)):
-            kind = "lane" if k % 2 == 1 else "turn"
-            if kind == "turn" and not router.visible(path[-1], pts[k]):
-                route = router.route(path[-1], pts[k])
-                if route is None:
-                    break
-                for q in route[1:]:
-                    path.append(tuple(q))
-                    kinds.append("turn")
+            if k % 2 == 1:
+                path.append(pts[k])
+                kinds.append("lane")
                 continue
-            path.append(pts[k])
-            kinds.append(kind)
+            heading_sign = 1.0 if local[k - 1][0] > local[k - 2][0] else -1.0
+            turn = _u_turn(local[k - 1], local[k], heading_sign, cutter)
+            bases = [tuple(p) for p in _rotate([t[2] for t in turn], angle)]
+            start_base = tuple(_rotate([turn_start_base(local[k - 1], heading_sign, cutter)], angle)[0])
+            if all(router.visible(p, q) for p, q in zip([start_base] + bases[:-1], bases)):
+                discs = [tuple(p) for p in _rotate([t[0] for t in turn], angle)]
+                discs[-1] = pts[k]
+                for d, t in zip(discs, turn):
+                    fixed_yaw[d] = t[1] + angle
+                fixed_yaw[path[-1]] = (0.0 if heading_sign > 0 else math.pi) + angle
+                path.extend(discs)
+                kinds.extend(["turn"] * len(discs))
+                continue
+            route = router.route(path[-1], pts[k])
+            if route is None:
+                break
+            for q in route[1:]:
+                path.append(tuple(q))
+                kinds.append("turn")
         here = path[-1]
 
-    return Plan(waypoints=_to_waypoints(path, kinds, cutter), disc_path=path, domain=domain,
-                lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes)
+    inside = prep(domain.buffer(EDGE_EPS))
+    path, kinds = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw, cutter, lambda p: inside.contains(Point(p)))
+    return Plan(waypoints=_to_waypoints(path, kinds, cutter, fixed_yaw), disc_path=path, domain=domain,
+                lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
+                islands=len(islands), islands_skipped=islands_skipped)
+
+
+def body_conflicts(waypoints, obstacles, footprint: Footprint, clearance, turn_threshold=CORNER_SPLIT):
+    """Where driving ``waypoints`` would bring the robot's body nearer than ``clearance`` to
+    ``obstacles``: the outline swept along each segment (facing along it), and the turn-radius
+    circle at each vertex where the heading changes by more than ``turn_threshold`` (a turn in
+    place). Returns [(waypoint index, "sweep" or "turn", distance)]."""
+    if obstacles is None or obstacles.is_empty:
+        return []
+    prepared = prep(grow(obstacles, clearance - 5 * EDGE_EPS))  # buffers' chords lie inside
+    conflicts = []
+    heading = None
+    for i in range(len(waypoints) - 1):
+        a, b = waypoints[i], waypoints[i + 1]
+        length = math.hypot(b.x - a.x, b.y - a.y)
+        if length < 1e-6:
+            continue
+        h = math.atan2(b.y - a.y, b.x - a.x)
+        if heading is not None and abs(math.atan2(math.sin(h - heading), math.cos(h - heading))) > turn_threshold:
+            if prepared.intersects(grow(Point(a.x, a.y), footprint.turn_radius)):
+                conflicts.append((i, "turn", obstacles.distance(Point(a.x, a.y)) - footprint.turn_radius))
+        heading = h
+        c, s = math.cos(h), math.sin(h)
+        corners = [(-footprint.rear, -footprint.half_width), (length + footprint.front, -footprint.half_width),
+                   (length + footprint.front, footprint.half_width), (-footprint.rear, footprint.half_width)]
+        sweep = Polygon([(a.x + c * u - s * w, a.y + s * u + c * w) for u, w in corners])
+        if prepared.intersects(sweep):
+            conflicts.append((i, "sweep", obstacles.distance(sweep)))
+    return conflicts
 
 
 def swaths(disc_path, cutter: Cutter):

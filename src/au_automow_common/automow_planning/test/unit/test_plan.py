@@ -7,12 +7,15 @@ import pytest
 from shapely.geometry import LineString, Point, Polygon
 
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
-from automow_planning.plan import (Cutter, PlanError, PlannerParams, TransitRouter, choose_angle, decompose,
-                                   lanes, obstacles_from_map, plan_mow, reachable_area, swaths)
+from automow_maps.geometry import grow, shrink
+from automow_planning.plan import (CORNER_SPLIT, Cutter, Footprint, PlanError, PlannerParams, TransitRouter,
+                                   body_conflicts, choose_angle, cuttable_area, decompose, lanes,
+                                   obstacles_from_map, plan_mow, swaths)
 from rosshaun_description.dimensions import load_dimensions
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 
 CUTTER = Cutter.from_dimensions(load_dimensions())
+FOOTPRINT = Footprint.from_dimensions(load_dimensions())
 LAWN = [(0.0, 0.0), (12.0, 0.0), (12.0, 4.0), (9.0, 6.0), (12.0, 9.0), (0.0, 9.0)]
 FLOWER_BED = [(3.0, 3.0), (5.0, 3.0), (5.0, 5.0), (3.0, 5.0)]
 
@@ -46,14 +49,35 @@ def test_path_stays_clear_of_no_go_and_obstacles(scene):
     bed = Polygon(FLOWER_BED)
     base_path = LineString([(w.x, w.y) for w in plan.waypoints])
     disc_path = LineString(plan.disc_path)
-    # The robot's reference point keeps the safety offset from the bed and the clearance from
-    # the tree; the disc centre keeps at least a disc radius plus the cut offset from both.
+    # The robot's reference point keeps the safety offset from the bed; the disc centre at
+    # least a disc radius plus the cut offset.
     assert base_path.distance(bed) >= ZoneParams().safety_offset - 1e-6
-    assert base_path.distance(obstacles) >= params.obstacle_clearance - 1e-6
     assert disc_path.distance(bed) >= CUTTER.radius + ZoneParams().cut_offset - 1e-6
-    assert disc_path.within(plan.domain.buffer(1e-6))
     for w in plan.waypoints:
         assert zones.safety.buffer(1e-6).contains(Point(w.x, w.y))
+    # The body: its outline swept along every segment keeps the clearance from the tree, and
+    # wherever the robot turns in place the whole turning circle does.
+    assert body_conflicts(plan.waypoints, obstacles, FOOTPRINT, params.body_clearance) == []
+
+
+def test_the_body_check_sees_a_turn_next_to_a_tree():
+    from automow_planning.plan import Waypoint
+    tree = Point(1.0, 0.6).buffer(0.1)
+    passing = [Waypoint(0.0, 0.0, 0.0, "lane"), Waypoint(2.0, 0.0, 0.0, "lane")]   # side 0.27 off
+    assert body_conflicts(passing, tree, FOOTPRINT, 0.05) == []
+    turning = passing[:1] + [Waypoint(1.0, 0.0, 0.0, "lane"), Waypoint(1.0, -1.0, 0.0, "turn")]
+    assert [kind for _, kind, _ in body_conflicts(turning, tree, FOOTPRINT, 0.05)] == ["turn"]
+
+
+def test_islands_get_laps_hugging_them(scene):
+    """Around the tree the disc comes as close as the body lets it: the body's side overhang
+    beyond the disc plus the clearance, about, from the tree's outline."""
+    _, obstacles, params, plan = scene
+    assert plan.islands >= 2 and plan.islands_skipped == 0
+    nearest = min(obstacles.distance(Point(p)) for p in plan.disc_path)
+    hug = FOOTPRINT.half_width + params.body_clearance
+    assert hug - 0.01 <= nearest <= hug + 0.03
+    assert FOOTPRINT.overhang(CUTTER) == pytest.approx(0.08)   # 0.23 m half width - 0.15 m disc radius
 
 
 def test_every_lane_lies_inside_the_domain(scene):
@@ -67,17 +91,45 @@ def test_every_lane_lies_inside_the_domain(scene):
         assert seg.within(plan.domain.buffer(1e-6))
 
 
-def test_swaths_cover_the_reachable_cut_area(scene):
-    zones, _, _, plan = scene
-    reachable = reachable_area(plan.domain, CUTTER)
-    assert reachable.within(zones.cut_area.buffer(1e-6))
-    missed = reachable.difference(swaths(plan.disc_path, CUTTER))
-    # What is left is a sliver along the outline about simplify_tolerance wide (the lap is
-    # thinned to that tolerance inside the domain; a little more in the 45 degree corner),
-    # nowhere a real gap.
-    tolerance = PlannerParams().simplify_tolerance
-    assert missed.area < tolerance * reachable.boundary.length
-    assert missed.buffer(-tolerance).is_empty
+def test_swaths_cover_the_cuttable_area(scene):
+    """Everything the blade can physically reach is cut: the cut area minus a ring of the body's
+    overhang plus clearance around the map's obstacles (and minus the corners a round disc
+    inside the cut area cannot reach)."""
+    zones, obstacles, params, plan = scene
+    cuttable = cuttable_area(zones.cut_area, obstacles, CUTTER, FOOTPRINT, params.body_clearance)
+    assert cuttable.area < zones.cut_area.area
+    target = cuttable.intersection(grow(shrink(zones.cut_area, CUTTER.radius), CUTTER.radius))
+    missed = target.difference(swaths(plan.disc_path, CUTTER))
+    # What is left: slivers along the outline of about the tracking margin plus the thinning
+    # tolerance, a few millimetres where the disc swings out on a hugging lap's bends, and
+    # between a lap and the nearest lane end or lane at an oblique edge up to 7 cm; no real gap.
+    assert missed.area < 0.01 * target.area
+    assert missed.buffer(-0.035).is_empty
+
+
+def test_u_turns_join_the_lanes_without_stopping():
+    """Between two lanes of a cell base_link drives straight on and a half circle: it never
+    turns by more than the corner threshold at a waypoint, so it never stops there to turn in
+    place, and it faces along its way (a path a differential drive can follow)."""
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (8, 0), (8, 5), (0, 5)]]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0))
+    wps = plan.waypoints
+    kinds = [w.kind for w in wps]
+    u_turns = 0
+    for i in range(1, len(wps) - 1):
+        if kinds[i] == "lane" and kinds[i + 1] == "turn":
+            j = i + 1
+            while kinds[j] == "turn":
+                j += 1
+            assert kinds[j] == "lane" and j - i > 3
+            u_turns += 1
+            for k in range(i, j + 1):
+                a, b = wps[k - 1], wps[k]
+                heading = math.atan2(b.y - a.y, b.x - a.x)
+                for yaw in (a.yaw, b.yaw):
+                    assert abs(math.atan2(math.sin(heading - yaw), math.cos(heading - yaw))) <= CORNER_SPLIT / 2
+    assert plan.n_cells == 1 and u_turns == plan.n_lanes - 1
+    assert LineString([(w.x, w.y) for w in wps]).within(zones.safety)
 
 
 def test_lane_spacing_and_first_lane_half_a_width_inside():
@@ -87,8 +139,16 @@ def test_lane_spacing_and_first_lane_half_a_width_inside():
     offsets = [v for v, _ in lines]
     assert offsets[0] == pytest.approx(spacing / 2)
     assert np.allclose(np.diff(offsets), spacing)
-    assert 3.0 - offsets[-1] <= spacing
+    assert 3.0 - offsets[-1] == pytest.approx(spacing / 2)
     assert all(segs == [(pytest.approx(0.0), pytest.approx(6.0))] for _, segs in lines)
+
+
+def test_lanes_spread_evenly_when_the_width_is_no_multiple_of_the_spacing():
+    strip = Polygon([(0, 0), (6, 0), (6, 3.1), (0, 3.1)])
+    offsets = [v for v, _ in lanes(strip, 0.0, 0.25)]
+    step = np.diff(offsets)
+    assert np.allclose(step, step[0]) and step[0] <= 0.25
+    assert offsets[0] == pytest.approx(step[0] / 2) and 3.1 - offsets[-1] == pytest.approx(step[0] / 2)
 
 
 def test_angle_follows_the_long_side_of_a_rotated_strip():
