@@ -2,25 +2,32 @@
 """Coverage benchmark: the planned mow against a random-bounce mower in the simulator.
 
 For each seed, the rosshaun_sim Simulation of ``garden_default`` (robot physics with its wheel
-slip and radius errors) is driven along automow_planning's plan by a simple path follower of
-this bench, with ground-truth localization (the simulator's true pose). The blade is switched
-by automow_planning's BladeInterlock at cutter_control's rate, from the true pose. Coverage is
-read from the simulator's grass raster (its own ground truth of where the disc passed while
-on), counted over the cut area's cells.
+slip and radius errors) is driven along automow_planning's plan by this bench's path follower
+(an idealised local planner: heading, lateral error and curvature feedback, braking only where
+the plan turns sharply and turning in place there), with ground-truth localization (the
+simulator's true pose). The blade is switched by automow_planning's BladeInterlock at
+cutter_control's rate, from the true pose and velocity; each decision reaches the relay
+RELAY_LATENCY later. Coverage is read from the simulator's grass raster (its own ground truth
+of where the disc passed while on), counted over the cells of the cuttable area (the cut area
+minus the ring around each map obstacle the blade cannot physically reach, see
+automow_planning's README); blade-on moments outside the cut area are checked against the whole
+disc at every physics step.
 
 The random-bounce baseline (a bench baseline, not a product mode) drives straight until its
 reference point would leave the safety zone or its bumper touches a tree, then turns in place
-by a random angle, with the same blade interlock, until 99 % of the cut area is cut or a time
-cap. It runs on a unicycle model with the simulator's GrassRaster, not the full physics: hours
-of random mowing at the physics' ~12x real time would not fit the bench (see ``Kinematic``).
+by a random angle, with the same blade interlock, until 99 % of the cuttable area is cut or a
+time cap. It runs on a unicycle model with the simulator's GrassRaster, not the full physics:
+hours of random mowing at the physics' ~12x real time would not fit the bench (see
+``Kinematic``).
 
 Figures (the last line, JSON): covered_fraction_gt_localization (mean over seeds),
-covered_fraction_full_stack (null: needs move_base + amcl + drivers, not on this branch yet),
+covered_fraction_full_stack (null: the full stack is not run by this bench),
 run_time_s, path_length_m (base_link), overlap_fraction (1 - cut area gained / area swept by
-the blade while on), rate_m2_per_h (cut area cut per hour of run), rate_fraction_of_ideal
+the blade while on), rate_m2_per_h (cuttable area cut per hour of run), rate_fraction_of_ideal
 (rate / (cruise speed x cut width)), random_time_to_95_s / random_time_to_99_s (mean; null if
 the cap was reached first), blade_on_outside_cut_area (physics steps, all runs),
-boundary_crossings (base_link leaving the boundary, all runs).
+boundary_crossings (base_link leaving the boundary, all runs). COVERAGE_BENCH_DUMP=<prefix>
+saves each planned run's grass raster to <prefix>_<seed>.npz.
 
     ./rosshaun bench coverage [--seeds 0 1 2] [--random-cap-s 28800] [--world garden_default] [--jobs 3]
 """
