@@ -76,6 +76,54 @@ def test_proposal_is_a_gaussian_around_the_match():
     assert log_eta_off < log_eta - 5.0
 
 
+def test_fused_proposal_keeps_odometry_along_a_wall_and_the_match_across_it():
+    # one long straight fence: the scan fixes the distance to it and the heading, hardly the
+    # position along it (the degenerate direction of a fence-only view)
+    fence = np.array([(-20.0, 0.0, 20.0, 0.0)])
+    params = SlamParams(maxUrange=4.0)
+    truth = np.array([0.0, 1.5, 0.0])
+    slam, particle = _mapped_particle(params, truth, fence)
+    scan = _prepared(_scan(fence, truth), params)
+    previous = truth - np.array([0.3, 0.0, 0.0])
+    odometry = relative(previous, truth)
+    predicted = truth + np.array([0.05, 0.06, 0.0])  # odometry off both along and across the fence
+    field = slam.matcher.field(particle.map, predicted, scan.match_points)
+    info = slam.matcher.information(field, truth, scan.match_points)
+    eigenvalues, eigenvectors = np.linalg.eigh(info[:2, :2])
+    assert eigenvalues[0] < 0.2 * eigenvalues[1]  # only the rasterised fence's ends and gaps constrain x
+    assert abs(eigenvectors[0, 0]) > 0.99  # the weak direction is along the fence (x)
+    matched, _ = slam.matcher.optimize(field, predicted, scan.match_points)
+    assert abs(matched[1] - truth[1]) < 0.03  # the match found the fence (to half a cell)
+    mean, cov, _ = slam.matcher.fused_proposal(field, matched, scan.match_points, predicted,
+                                               slam.motion.covariance(previous, odometry))
+    # the share of the way from the prediction to the match the proposal goes: along the fence
+    # little, wherever the matcher slid; across it far more
+    along = (predicted[0] - mean[0]) / (predicted[0] - matched[0])
+    across = (predicted[1] - mean[1]) / (predicted[1] - matched[1])
+    assert along < 0.2 and across > 0.25 and across > 2.0 * along
+    assert cov[0, 0] > cov[1, 1]
+
+
+def test_fused_proposal_weight_prefers_the_prediction_that_fits():
+    world = room_world()
+    params = SlamParams(maxUrange=MAX_RANGE)
+    truth = np.array([2.0, 2.0, 0.3])
+    slam, particle = _mapped_particle(params, truth, world)
+    scan = _prepared(_scan(world, truth), params)
+    previous = truth - np.array([0.3, 0.0, 0.0])
+    odometry = relative(previous, truth)
+    cov = slam.motion.covariance(previous, odometry)
+    weights = []
+    for offset in ([0.0, 0.0, 0.0], [0.25, -0.2, 0.1]):
+        predicted = truth + offset
+        field = slam.matcher.field(particle.map, predicted, scan.match_points)
+        matched, _ = slam.matcher.optimize(field, predicted, scan.match_points)
+        mean, proposal_cov, log_eta = slam.matcher.fused_proposal(field, matched, scan.match_points, predicted, cov)
+        weights.append(log_eta)
+        assert np.all(np.linalg.eigvalsh(proposal_cov) > 0)
+    assert weights[1] < weights[0] - 5.0
+
+
 def test_effective_sample_size():
     assert effective_sample_size(np.full(10, 0.1)) == pytest.approx(10.0)
     assert effective_sample_size([0.0, 1.0, 0.0]) == pytest.approx(1.0)

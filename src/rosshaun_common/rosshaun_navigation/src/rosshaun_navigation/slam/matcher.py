@@ -62,6 +62,24 @@ class LikelihoodField:
     def distances(self, xy):
         return self.distances_at(xy[..., 0], xy[..., 1])
 
+    def gradients_at(self, xs, ys):
+        """(distance, d/dx, d/dy) of the interpolated clipped distance at map-frame points; the
+        gradient is zero where the distance is clipped (no obstacle within the kernel)."""
+        inv = 1.0 / self.resolution
+        gx = np.clip(xs * inv - self.col_offset, 0.0, self.cols - 1.001)
+        gy = np.clip(ys * inv - self.row_offset, 0.0, self.rows - 1.001)
+        x0, y0 = gx.astype(np.int64), gy.astype(np.int64)
+        fx, fy = gx - x0, gy - y0
+        i = y0 * self.cols + x0
+        d = self.flat
+        d00, d01 = d[i], d[i + 1]
+        d10, d11 = d[i + self.cols], d[i + self.cols + 1]
+        bottom = d00 + fx * (d01 - d00)
+        top = d10 + fx * (d11 - d10)
+        ddx = ((d01 - d00) + fy * ((d11 - d10) - (d01 - d00))) * inv
+        ddy = (top - bottom) * inv
+        return bottom + fy * (top - bottom), ddx, ddy
+
 
 class Matcher:
     def __init__(self, params):
@@ -120,6 +138,41 @@ class Matcher:
                 steps = steps * 0.5
         return best, best_l
 
+    def information(self, field, pose, points):
+        """Gauss-Newton information matrix (3x3, map-frame x, y, yaw) of the beam log-likelihood
+        at ``pose``: (2 / lsigma) * sum J^T J over the endpoints, J the gradient of an endpoint's
+        distance to the nearest obstacle with respect to the pose. Its small eigenvalues are the
+        directions the scan cannot constrain (along a straight fence, or everything on an open
+        lawn); endpoints with no obstacle in the kernel add nothing."""
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        rx = c * points[:, 0] - s * points[:, 1]
+        ry = s * points[:, 0] + c * points[:, 1]
+        _, ddx, ddy = field.gradients_at(pose[0] + rx, pose[1] + ry)
+        jac = np.column_stack([ddx, ddy, ddy * rx - ddx * ry])
+        return (2.0 / self.p.lsigma) * (jac.T @ jac)
+
+    def fused_proposal(self, field, matched, points, predicted, motion_cov):
+        """The improved proposal as the product of the scan likelihood, approximated by a
+        Gaussian around the ``matched`` pose with the scan's (ogain-smoothed) information, and the
+        odometry prediction N(``predicted``, ``motion_cov``): along directions the scan does not
+        constrain the proposal keeps the prediction, along the rest it follows the match.
+        Returns (mean, covariance, log of the integral of likelihood x motion density), the last
+        the particle's weight factor."""
+        scan_info = self.information(field, matched, points) / self.p.ogain
+        motion_info = np.linalg.inv(motion_cov)
+        offset = np.asarray(predicted, dtype=float) - matched
+        offset[2] = wrap(offset[2])
+        info = scan_info + motion_info
+        cov = np.linalg.inv(info)
+        cov = 0.5 * (cov + cov.T)
+        mean = matched + cov @ (motion_info @ offset)
+        mean[2] = wrap(mean[2])
+        loglik = self.loglik(field, matched[None], points)[0] / self.p.ogain
+        # integral of exp(-q/2 (x-m)' I (x-m)) N(x; p, S) dx with (S + I^-1)^-1 = P - P cov P
+        mahalanobis = offset @ (motion_info - motion_info @ cov @ motion_info) @ offset
+        _, logdet = np.linalg.slogdet(motion_cov @ info)
+        return mean, cov, loglik - 0.5 * mahalanobis - 0.5 * logdet
+
     def proposal(self, field, mode, points, previous, odometry, motion):
         """The improved proposal around the matched ``mode``: sample poses in the neighbourhood,
         weight each by beam likelihood times the motion model's density, and fit a Gaussian.
@@ -163,6 +216,11 @@ class MotionModel:
         motion (x, y, yaw) in the previous pose's frame."""
         noisy = np.asarray(odometry, dtype=float) + rng.normal(0.0, self.sigmas(odometry))
         return compose(previous, noisy)
+
+    def covariance(self, previous, odometry):
+        """Covariance (3x3, map frame) of the predicted pose compose(previous, odometry); the
+        translational noise is isotropic, so it needs no rotation into the map frame."""
+        return np.diag(self.sigmas(odometry) ** 2)
 
     def log_density(self, previous, odometry, poses):
         """log p(poses | previous, odometry) up to a constant shared by all particles."""

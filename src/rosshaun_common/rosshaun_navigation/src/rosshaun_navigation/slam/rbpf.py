@@ -127,21 +127,23 @@ class GridSlam:
         enough_points = scan.match_points.shape[0] >= max(self.p.minimumMatchedBeams, 1)
         for particle in self.particles:
             previous = particle.pose
-            predicted = self.motion.sample(previous, odometry, self.rng)
             if not enough_points:
-                particle.pose = predicted
+                particle.pose = self.motion.sample(previous, odometry, self.rng)
                 self.stats.matches_rejected += 1
                 continue
+            predicted = compose(previous, odometry)
             field = self.matcher.field(particle.map, predicted, scan.match_points)
             matched, _ = self.matcher.optimize(field, predicted, scan.match_points)
-            loglik, score, near = self.matcher.evaluate(field, matched[None], scan.match_points)
+            _, score, near = self.matcher.evaluate(field, matched[None], scan.match_points)
             if near[0] < self.p.minimumMatchedBeams or score[0] <= self.p.minimumScore:
-                particle.pose = predicted
-                particle.log_weight += self.matcher.evaluate(field, predicted[None], scan.match_points)[0][0] / self.p.ogain
+                pose = self.motion.sample(previous, odometry, self.rng)
+                particle.pose = pose
+                particle.log_weight += self.matcher.loglik(field, pose[None], scan.match_points)[0] / self.p.ogain
                 self.stats.matches_rejected += 1
                 continue
-            mean, cov, log_eta = self.matcher.proposal(field, matched, scan.match_points, previous, odometry, self.motion)
-            chol = np.linalg.cholesky(cov + np.diag([1e-10, 1e-10, 1e-12]))
+            mean, cov, log_eta = self.matcher.fused_proposal(field, matched, scan.match_points, predicted,
+                                                              self.motion.covariance(previous, odometry))
+            chol = np.linalg.cholesky(cov + np.diag([1e-12, 1e-12, 1e-14]))
             pose = mean + chol @ self.rng.standard_normal(3)
             pose[2] = wrap(pose[2])
             particle.pose = pose
