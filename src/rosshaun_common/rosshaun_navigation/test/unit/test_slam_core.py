@@ -56,26 +56,6 @@ def test_scan_matcher_converges_from_a_known_offset():
     assert near[0] > 0.9 * scan.match_points.shape[0]
 
 
-def test_proposal_is_a_gaussian_around_the_match():
-    params = SlamParams(maxUrange=MAX_RANGE, llsamplerange=0.02, llsamplestep=0.01,
-                        lasamplerange=0.01, lasamplestep=0.005)
-    world = room_world()
-    truth = np.array([2.0, 2.0, 0.3])
-    slam, particle = _mapped_particle(params, truth, world)
-    scan = _prepared(_scan(world, truth), params)
-    field = slam.matcher.field(particle.map, truth, scan.match_points)
-    previous = truth - np.array([0.3, 0.0, 0.0])
-    odometry = relative(previous, truth)
-    mean, cov, log_eta = slam.matcher.proposal(field, truth, scan.match_points, previous, odometry, slam.motion)
-    assert np.hypot(*(mean[:2] - truth[:2])) < 0.01
-    assert np.all(np.linalg.eigvalsh(cov) > 0)
-    assert np.all(np.sqrt(np.diag(cov)) < np.array([0.02, 0.02, 0.01]))
-    # a neighbourhood far from where the scan fits has a far smaller total weight
-    _, _, log_eta_off = slam.matcher.proposal(field, truth + [0.2, 0.2, 0.0], scan.match_points, previous,
-                                              odometry, slam.motion)
-    assert log_eta_off < log_eta - 5.0
-
-
 def test_fused_proposal_keeps_odometry_along_a_wall_and_the_match_across_it():
     # one long straight fence: the scan fixes the distance to it and the heading, hardly the
     # position along it (the degenerate direction of a fence-only view)
@@ -238,8 +218,7 @@ def test_slam_beats_drifting_odometry_around_a_room():
                       step=0.05, turn_step=0.05)
     odom = drifting_odometry(truth, np.random.default_rng(1))
     params = SlamParams(particles=10, maxUrange=MAX_RANGE, maxRange=MAX_RANGE, linearUpdate=0.3,
-                        angularUpdate=0.25, llsamplerange=0.02, llsamplestep=0.02, lasamplerange=0.01,
-                        lasamplestep=0.01, seed=2)
+                        angularUpdate=0.25, seed=2)
     slam, est, gt, od = _run(world, truth, odom, params)
     assert len(est) == slam.stats.scans_processed
     assert _rmse(od, gt) > 0.3  # the odometry really drifts

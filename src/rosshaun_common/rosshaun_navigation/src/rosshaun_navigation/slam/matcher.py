@@ -7,11 +7,18 @@ search kernel's radius ``(kernelSize + 0.5) * delta``. For beam endpoints at dis
 * score (gmapping's): sum of exp(-d^2 / sigma) over endpoints with d inside the kernel;
 * log-likelihood: sum of -min(d, kernel)^2 / lsigma, the objective the hill climber maximises
   (it is continuous, so the step-halving search does not stall on the score's plateaus).
+
+The improved proposal is Gaussian: around the matched pose the log-likelihood is approximated by
+its Gauss-Newton quadratic (information matrix from the endpoints' distance gradients) and
+multiplied with the odometry prediction's Gaussian. gmapping instead fits a Gaussian to samples
+in a small fixed neighbourhood of the match (llsamplerange ...), which cannot reach back to the
+prediction when the match slid along a direction the scan does not constrain (a long straight
+fence): there the product keeps the prediction.
 """
 import numpy as np
 from scipy.ndimage import distance_transform_edt
 
-from .geometry import compose, relative, transform_points, wrap
+from .geometry import compose, transform_points, wrap
 
 # Hill-climbing moves: +-x, +-y (map frame), +-yaw, scaled by (lstep, lstep, astep).
 _MOVES = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=float)
@@ -84,12 +91,6 @@ class LikelihoodField:
 class Matcher:
     def __init__(self, params):
         self.p = params
-        lr, ls = params.llsamplerange, params.llsamplestep
-        ar, as_ = params.lasamplerange, params.lasamplestep
-        lin = np.arange(-lr, lr + 0.5 * ls, ls) if lr > 0 else np.zeros(1)
-        ang = np.arange(-ar, ar + 0.5 * as_, as_) if ar > 0 else np.zeros(1)
-        gx, gy, gt = np.meshgrid(lin, lin, ang, indexing="ij")
-        self.sample_offsets = np.stack([gx.ravel(), gy.ravel(), gt.ravel()], axis=-1)
 
     def field(self, tilemap, pose, points, margin=0.5):
         world = transform_points(pose, points)
@@ -173,27 +174,6 @@ class Matcher:
         _, logdet = np.linalg.slogdet(motion_cov @ info)
         return mean, cov, loglik - 0.5 * mahalanobis - 0.5 * logdet
 
-    def proposal(self, field, mode, points, previous, odometry, motion):
-        """The improved proposal around the matched ``mode``: sample poses in the neighbourhood,
-        weight each by beam likelihood times the motion model's density, and fit a Gaussian.
-        Returns (mean, covariance, log of the summed weights)."""
-        samples = mode + self.sample_offsets
-        samples[:, 2] = wrap(samples[:, 2])
-        loglik = self.loglik(field, samples, points)
-        logw = loglik / self.p.ogain + motion.log_density(previous, odometry, samples)
-        top = logw.max()
-        w = np.exp(logw - top)
-        total = w.sum()
-        w /= total
-        diff = samples - mode
-        diff[:, 2] = wrap(diff[:, 2])
-        mean_offset = w @ diff
-        centred = diff - mean_offset
-        cov = (centred * w[:, None]).T @ centred
-        mean = mode + mean_offset
-        mean[2] = wrap(mean[2])
-        return mean, cov, top + np.log(total)
-
 
 class MotionModel:
     """Odometry motion model with gmapping's four error parameters (wiki meaning): translation
@@ -221,10 +201,3 @@ class MotionModel:
         """Covariance (3x3, map frame) of the predicted pose compose(previous, odometry); the
         translational noise is isotropic, so it needs no rotation into the map frame."""
         return np.diag(self.sigmas(odometry) ** 2)
-
-    def log_density(self, previous, odometry, poses):
-        """log p(poses | previous, odometry) up to a constant shared by all particles."""
-        rel = relative(previous, poses)
-        err = rel - odometry
-        err[..., 2] = wrap(err[..., 2])
-        return -0.5 * ((err / self.sigmas(odometry)) ** 2).sum(axis=-1)

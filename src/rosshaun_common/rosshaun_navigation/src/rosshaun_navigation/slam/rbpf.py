@@ -2,12 +2,14 @@
 algorithm of gmapping, with no ROS dependency.
 
 For each processed scan, every particle
-1. draws a pose from the odometry motion model,
-2. scan-matches around it against its own map (hill climbing on the likelihood field),
-3. samples its new pose from a Gaussian fitted to the likelihood x motion density in the matched
-   neighbourhood (the improved proposal) and multiplies its weight by that neighbourhood's total
-   (with too few endpoints near mapped obstacles — an open lawn — it keeps the odometry sample
-   instead, so the map degrades toward odometry rather than being bent by a bad match);
+1. predicts its pose from odometry,
+2. scan-matches around the prediction against its own map (hill climbing on the likelihood field),
+3. samples its new pose from the improved proposal — the Gaussian product of the match (with
+   the scan's Gauss-Newton information, so directions the scan cannot constrain, along a long
+   straight fence or everything on an open lawn, carry no weight) and the odometry prediction —
+   and multiplies its weight by the integral of likelihood x motion density
+   (with too few endpoints near mapped obstacles it draws from the motion model instead, so the
+   map degrades toward odometry rather than being bent by a bad match);
 then the filter resamples only when N_eff = 1 / sum(w^2) falls below resampleThreshold * N
 (low-variance resampling; children share their parent's map tiles and trajectory) and every
 particle adds the scan to its map.
