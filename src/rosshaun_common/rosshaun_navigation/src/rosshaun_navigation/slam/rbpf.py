@@ -2,12 +2,14 @@
 algorithm of gmapping, with no ROS dependency.
 
 For each processed scan, every particle
-1. draws a pose from the odometry motion model,
-2. scan-matches around it against its own map (hill climbing on the likelihood field),
-3. samples its new pose from a Gaussian fitted to the likelihood x motion density in the matched
-   neighbourhood (the improved proposal) and multiplies its weight by that neighbourhood's total
-   (with too few endpoints near mapped obstacles — an open lawn — it keeps the odometry sample
-   instead, so the map degrades toward odometry rather than being bent by a bad match);
+1. predicts its pose from odometry,
+2. scan-matches around the prediction against its own map (hill climbing on the likelihood field),
+3. samples its new pose from the improved proposal — the Gaussian product of the match (with
+   the scan's Gauss-Newton information, so directions the scan cannot constrain, along a long
+   straight fence or everything on an open lawn, carry no weight) and the odometry prediction —
+   and multiplies its weight by the integral of likelihood x motion density
+   (with too few endpoints near mapped obstacles it draws from the motion model instead, so the
+   map degrades toward odometry rather than being bent by a bad match);
 then the filter resamples only when N_eff = 1 / sum(w^2) falls below resampleThreshold * N
 (low-variance resampling; children share their parent's map tiles and trajectory) and every
 particle adds the scan to its map.
@@ -127,21 +129,23 @@ class GridSlam:
         enough_points = scan.match_points.shape[0] >= max(self.p.minimumMatchedBeams, 1)
         for particle in self.particles:
             previous = particle.pose
-            predicted = self.motion.sample(previous, odometry, self.rng)
             if not enough_points:
-                particle.pose = predicted
+                particle.pose = self.motion.sample(previous, odometry, self.rng)
                 self.stats.matches_rejected += 1
                 continue
+            predicted = compose(previous, odometry)
             field = self.matcher.field(particle.map, predicted, scan.match_points)
             matched, _ = self.matcher.optimize(field, predicted, scan.match_points)
-            loglik, score, near = self.matcher.evaluate(field, matched[None], scan.match_points)
+            _, score, near = self.matcher.evaluate(field, matched[None], scan.match_points)
             if near[0] < self.p.minimumMatchedBeams or score[0] <= self.p.minimumScore:
-                particle.pose = predicted
-                particle.log_weight += self.matcher.evaluate(field, predicted[None], scan.match_points)[0][0] / self.p.ogain
+                pose = self.motion.sample(previous, odometry, self.rng)
+                particle.pose = pose
+                particle.log_weight += self.matcher.loglik(field, pose[None], scan.match_points)[0] / self.p.ogain
                 self.stats.matches_rejected += 1
                 continue
-            mean, cov, log_eta = self.matcher.proposal(field, matched, scan.match_points, previous, odometry, self.motion)
-            chol = np.linalg.cholesky(cov + np.diag([1e-10, 1e-10, 1e-12]))
+            mean, cov, log_eta = self.matcher.fused_proposal(field, matched, scan.match_points, predicted,
+                                                              self.motion.covariance(previous, odometry))
+            chol = np.linalg.cholesky(cov + np.diag([1e-12, 1e-12, 1e-14]))
             pose = mean + chol @ self.rng.standard_normal(3)
             pose[2] = wrap(pose[2])
             particle.pose = pose
