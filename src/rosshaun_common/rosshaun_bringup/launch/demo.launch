@@ -7,7 +7,7 @@
   <arg name="real_time_factor" default="4.0" doc="simulated seconds per wall second"/>
   <arg name="seed" default="0" doc="simulator random seed"/>
   <arg name="device_dir" default="$(optenv ROSSHAUN_DEVICE_DIR /tmp/rosshaun)" doc="where the simulator's device links go"/>
-  <arg name="map" doc="map basename the mapping drive saves to and mowing reads"/>
+  <arg name="map" default="$(eval optenv('ROSSHAUN_MAP', env('HOME') + '/.ros/rosshaun/garden'))" doc="map basename the mapping drive saves to and mowing reads (the demo passes OUT/maps/WORLD)"/>
 
   <include file="$(find rosshaun_bringup)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
