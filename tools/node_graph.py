@@ -2,7 +2,7 @@
 """Draws the running ROS graph (nodes and the topics between them) like rqt_graph does, from the
 master's system state, as Graphviz DOT and, with Graphviz's `dot` installed, as PNG.
 
-    tools/node_graph.py OUT.png [--exclude TOPIC ...] [--title TEXT]
+    tools/node_graph.py OUT.png [--exclude TOPIC ...] [--hide-node NODE ...] [--title TEXT]
 
 Used to make the README's picture from a running demo in mowing mode (ROS_MASTER_URI of that
 demo). Infrastructure topics (/rosout, /clock, /tf, /tf_static, /diagnostics) are left out
@@ -18,7 +18,7 @@ import rosgraph
 HIDDEN = ("/rosout", "/rosout_agg", "/clock", "/tf", "/tf_static", "/diagnostics")
 
 
-def system_graph(master, hidden):
+def system_graph(master, hidden, hidden_nodes=frozenset()):
     publishers, subscribers, _ = master.getSystemState()
     edges = set()
     topics = set()
@@ -27,7 +27,7 @@ def system_graph(master, hidden):
             if topic in hidden:
                 continue
             topics.add(topic)
-            edges.update((node, topic) if node_to_topic else (topic, node) for node in nodes)
+            edges.update((node, topic) if node_to_topic else (topic, node) for node in nodes if node not in hidden_nodes)
     # a topic nobody reads or nobody writes is noise in a picture of the data flow
     linked = {t for t in topics if any(a == t for a, _ in edges) and any(b == t for _, b in edges)}
     return {(a, b) for a, b in edges if (a in linked or b in linked)}, linked
@@ -52,13 +52,14 @@ def main():
     parser.add_argument("out", help="PNG path (the .dot is written beside it)")
     parser.add_argument("--show", action="append", default=[], help="draw this hidden topic anyway")
     parser.add_argument("--exclude", action="append", default=[], help="leave this topic out too")
+    parser.add_argument("--hide-node", action="append", default=[], help="leave this node out (e.g. a test's observer)")
     parser.add_argument("--title", default="Rosshaun: the running node graph")
     args = parser.parse_args()
     master = rosgraph.Master("/rosshaun_node_graph")
     if not rosgraph.is_master_online():
         sys.exit(f"node_graph: no ROS master at {rosgraph.get_master_uri()}")
     hidden = (set(HIDDEN) - set(args.show)) | set(args.exclude)
-    edges, topics = system_graph(master, hidden)
+    edges, topics = system_graph(master, hidden, set(args.hide_node))
     dot = to_dot(edges, topics, args.title)
     dot_path = os.path.splitext(args.out)[0] + ".dot"
     with open(dot_path, "w") as f:
