@@ -44,9 +44,9 @@ class LikelihoodField:
         self.col_offset = window.col0 - pad + 0.5
         self.row_offset = window.row0 - pad + 0.5
 
-    def distances_at(self, xs, ys):
-        """Clipped distance to the nearest occupied cell at map-frame points, interpolated
-        bilinearly between cell centres; points outside the window get the clip distance."""
+    def _cell_corners(self, xs, ys):
+        """The four cell-centre distances round each point and its fractions between them
+        (in place where it can: this is the scan matcher's hot path)."""
         inv = 1.0 / self.resolution
         gx = xs * inv
         gx -= self.col_offset
@@ -57,11 +57,14 @@ class LikelihoodField:
         np.maximum(gy, 0.0, out=gy)
         np.minimum(gy, self.rows - 1.001, out=gy)
         x0, y0 = gx.astype(np.int64), gy.astype(np.int64)
-        fx, fy = gx - x0, gy - y0
         i = y0 * self.cols + x0
         d = self.flat
-        d00, d01 = d[i], d[i + 1]
-        d10, d11 = d[i + self.cols], d[i + self.cols + 1]
+        return d[i], d[i + 1], d[i + self.cols], d[i + self.cols + 1], gx - x0, gy - y0
+
+    def distances_at(self, xs, ys):
+        """Clipped distance to the nearest occupied cell at map-frame points, interpolated
+        bilinearly between cell centres; points outside the window get the clip distance."""
+        d00, d01, d10, d11, fx, fy = self._cell_corners(xs, ys)
         bottom = d00 + fx * (d01 - d00)
         top = d10 + fx * (d11 - d10)
         return bottom + fy * (top - bottom)
@@ -72,17 +75,10 @@ class LikelihoodField:
     def gradients_at(self, xs, ys):
         """(distance, d/dx, d/dy) of the interpolated clipped distance at map-frame points; the
         gradient is zero where the distance is clipped (no obstacle within the kernel)."""
-        inv = 1.0 / self.resolution
-        gx = np.clip(xs * inv - self.col_offset, 0.0, self.cols - 1.001)
-        gy = np.clip(ys * inv - self.row_offset, 0.0, self.rows - 1.001)
-        x0, y0 = gx.astype(np.int64), gy.astype(np.int64)
-        fx, fy = gx - x0, gy - y0
-        i = y0 * self.cols + x0
-        d = self.flat
-        d00, d01 = d[i], d[i + 1]
-        d10, d11 = d[i + self.cols], d[i + self.cols + 1]
+        d00, d01, d10, d11, fx, fy = self._cell_corners(xs, ys)
         bottom = d00 + fx * (d01 - d00)
         top = d10 + fx * (d11 - d10)
+        inv = 1.0 / self.resolution
         ddx = ((d01 - d00) + fy * ((d11 - d10) - (d01 - d00))) * inv
         ddy = (top - bottom) * inv
         return bottom + fy * (top - bottom), ddx, ddy
