@@ -40,6 +40,9 @@ PARAMETERS = (
     Param("eps", 0.2, "m", "best_or_mean: an ultrasonic range within +/-eps of the IR range is blended", 0.0, 5.0),
     Param("weight", 0.7, "", "best_or_mean: weight of the IR range in the blend (1 - weight for ultrasound)", 0.0, 1.0),
     Param("ir_min_range", 0.4, "m", "below it the IR curve folds over and a nearer ultrasonic echo wins", 0.0, 2.0),
+    Param("us_fill_max_range", 1.0, "m", "an ultrasonic echo fills a ray without IR value only below this range (beyond it, outdoors, it is a grass echo; 0 or more than us_max_range: the thesis, always)", 0.0, 10.0),
+    Param("us_support_window", math.radians(1.0), "rad", "a range from ultrasound alone is kept only with a neighbour within this angle at a similar range (0: off, the thesis)", 0.0, 0.2),
+    Param("us_support_tolerance", 0.1, "m", "largest range difference of the neighbour that supports an ultrasound-only range", 0.0, 2.0),
     Param("near_range_threshold", 0.8, "m", "near-range filter: a value below it surrounded by values above it is dropped", 0.0, 5.0),
     Param("near_range_window", math.radians(1.0), "rad", "near-range filter: half-width of the neighbourhood", 0.0, 0.2),
     Param("interpolation_max_steps", 10, "steps", "longest distance between two valid rays whose gap is interpolated", 1, 100),
@@ -69,6 +72,9 @@ class DriverConfig:
     eps: float
     weight: float
     ir_min_range: float
+    us_fill_max_range: float
+    us_support_window: float
+    us_support_tolerance: float
     near_range_threshold: float
     near_range_window: float
     interpolation_max_steps: int
@@ -123,6 +129,15 @@ class DriverConfig:
     @property
     def near_range_window_steps(self) -> int:
         return int(round(self.near_range_window / self.step_angle))
+
+    @property
+    def us_support_window_steps(self) -> int:
+        return int(round(self.us_support_window / self.step_angle))
+
+    @property
+    def us_fill_limit(self) -> float:
+        """us_fill_max_range as the filter takes it: 0 means no limit."""
+        return self.us_fill_max_range if self.us_fill_max_range > 0 else math.inf
 
     @property
     def sector_steps(self) -> int:

@@ -183,7 +183,8 @@ class ScanPipeline:
     def fuse(self, sweep: Sweep) -> np.ndarray:
         c = self.config
         return filters.fuse_sweep(sweep.ir, sweep.us_left, sweep.us_right, self.layout, c.eps,
-                                  c.weight, c.ir_min_range)
+                                  c.weight, c.ir_min_range, c.us_fill_limit, c.us_support_window_steps,
+                                  c.us_support_tolerance)
 
     def process(self, sweep: Sweep, scan_time: float, pose_at: Optional[PoseLookup] = None,
                 lo: int = 0, hi: int = None, margin: int = 0) -> Tuple[Stages, bool]:
@@ -245,7 +246,8 @@ class Driver:
         ultrasonic sensor sees a ray that many steps later, and the filters look that far."""
         c = self.config
         return self.pipeline.layout.us_offset_steps + max(c.interpolation_max_steps,
-                                                          c.near_range_window_steps)
+                                                          c.near_range_window_steps,
+                                                          c.us_support_window_steps)
 
     def add_frame(self, frame: Frame, receive_time: float, pose_at: Optional[PoseLookup] = None) -> List[Output]:
         outputs = []

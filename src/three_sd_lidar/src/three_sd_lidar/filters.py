@@ -69,12 +69,21 @@ def best_or_mean_array(a, b, eps: float, weight: float, ir_min_range: float = 0.
 
 
 def fuse_sweep(ir, us_left, us_right, layout: SectorLayout, eps: float, weight: float,
-               ir_min_range: float = 0.4) -> np.ndarray:
+               ir_min_range: float = 0.4, us_fill_max_range: float = math.inf,
+               us_support_window: int = 0, us_support_tolerance: float = 0.1) -> np.ndarray:
     """The pre-filter: put each reading of a sweep on its ray and fuse them per ray.
 
     ``ir``, ``us_left``, ``us_right`` are per turret step (index = step). Each ray starts with its
     IR range; the right sensor's reading for it (taken ``us_offset_steps`` later) and the left
     sensor's (taken as many steps earlier) are merged in with :func:`best_or_mean`.
+
+    Two guards beyond the thesis, both off by default (the thesis's behaviour): an ultrasonic
+    reading stands in for a missing IR value only below ``us_fill_max_range`` (outdoors the
+    cone's lower edge hits the grass from about 1.2 m, and where the IR beam sees nothing those
+    echoes would be taken as obstacles); and a ray whose range comes from ultrasound alone (no IR
+    value, or a near echo overriding it) is kept only if another ray within
+    ``us_support_window`` rays has a range within ``us_support_tolerance`` of it: a real object
+    fills the 15 deg cone over many consecutive rays, a droplet or grass echo is one reading.
     """
     ir = np.asarray(ir, dtype=float)
     n = layout.ray_count
@@ -84,8 +93,27 @@ def fuse_sweep(ir, us_left, us_right, layout: SectorLayout, eps: float, weight: 
     if k < n:
         right_on_ray[:n - k] = np.asarray(us_right, dtype=float)[k:n]
         left_on_ray[k:] = np.asarray(us_left, dtype=float)[:n - k]
-    fused = best_or_mean_array(ir[:n], right_on_ray, eps, weight, ir_min_range)
-    return best_or_mean_array(fused, left_on_ray, eps, weight, ir_min_range)
+    ir = ir[:n]
+    no_ir = ir <= 0
+    for us in (right_on_ray, left_on_ray):
+        us[no_ir & (us >= us_fill_max_range)] = 0.0
+    fused = best_or_mean_array(ir, right_on_ray, eps, weight, ir_min_range)
+    fused = best_or_mean_array(fused, left_on_ray, eps, weight, ir_min_range)
+    ultrasonic_only = (fused > 0) & (no_ir | ((fused < ir_min_range) & (fused != ir)))
+    if us_support_window > 0 and ultrasonic_only.any():
+        fused[ultrasonic_only & ~_supported(fused, us_support_window, us_support_tolerance)] = 0.0
+    return fused
+
+
+def _supported(ranges: np.ndarray, window: int, tolerance: float) -> np.ndarray:
+    """Whether each ray has a neighbour within ``window`` rays at a range within ``tolerance``."""
+    n = len(ranges)
+    padded = np.concatenate([np.zeros(window), ranges, np.zeros(window)])
+    support = np.zeros(n, dtype=bool)
+    for d in range(1, window + 1):
+        for shifted in (padded[window - d:window - d + n], padded[window + d:window + d + n]):
+            support |= (shifted > 0) & (np.abs(shifted - ranges) <= tolerance)
+    return support
 
 
 def near_range_filter(ranges, threshold: float = 0.8, window: int = 2) -> np.ndarray:

@@ -60,6 +60,37 @@ def test_fuse_sweep_puts_each_echo_on_the_ray_it_saw():
     assert fused == pytest.approx(expected)
 
 
+def test_fuse_sweep_takes_far_ultrasonic_only_echoes_only_below_the_fill_limit():
+    layout = SectorLayout(ray_count=12, us_offset_steps=0)
+    ir = np.array([0, 0, 0, 0, 3.0, 3.0, 0, 0, 0, 0, 0, 0])
+    left = np.zeros(12)
+    left[[1, 2]] = 1.6       # grass echoes where the IR sees nothing: dropped
+    left[[8, 9]] = 0.7       # a near object the IR misses (glass): kept
+    left[4] = 1.5            # an echo on a ray with an IR value is fused as before (IR wins)
+    fused = fuse_sweep(ir, left, np.zeros(12), layout, EPS, WEIGHT, us_fill_max_range=1.0)
+    expected = ir.copy()
+    expected[[8, 9]] = 0.7
+    assert fused == pytest.approx(expected)
+    thesis = fuse_sweep(ir, left, np.zeros(12), layout, EPS, WEIGHT)
+    assert thesis[[1, 2]] == pytest.approx([1.6, 1.6])
+
+
+def test_fuse_sweep_keeps_ultrasonic_only_ranges_only_with_a_neighbour_that_agrees():
+    layout = SectorLayout(ray_count=16, us_offset_steps=0)
+    ir = np.zeros(16)
+    ir[12:] = 2.0
+    left = np.zeros(16)
+    left[2] = 0.3                       # a lone droplet echo: dropped
+    left[[6, 7, 8]] = [0.5, 0.52, 0.55] # an object filling the cone over several rays: kept
+    left[13] = 0.2                      # a lone near echo overriding the IR: dropped, the IR stays
+    fused = fuse_sweep(ir, left, np.zeros(16), layout, EPS, WEIGHT, us_support_window=2,
+                       us_support_tolerance=0.1)
+    expected = ir.copy()
+    expected[[6, 7, 8]] = [0.5, 0.52, 0.55]
+    expected[13] = 0.0
+    assert fused == pytest.approx(expected)
+
+
 def test_near_range_filter_removes_isolated_near_values_only():
     r = np.array([0.5, 2.0, 2.0,                # at the scan's start: no left side, kept
                   2.0, 2.0, 0.5, 2.0, 2.0,      # isolated: removed
