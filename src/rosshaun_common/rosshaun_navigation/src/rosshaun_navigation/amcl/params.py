@@ -64,6 +64,9 @@ PARAMETERS = {
     "pose_jump_threshold_a": (math.pi / 4.0, "rad, a heading jump larger than this is logged with its cause"),
     "absolute_pose_timeout": (2.0, "s an absolute_pose fix is used for weighting and recovery seeding"),
     "absolute_pose_min_std": (0.05, "m, floor on the fix's position standard deviation"),
+    "tf_publish_rate": (10.0, "Hz the last map->odom transform is re-published between updates, stamped now + "
+                              "transform_tolerance, so that map->base_link follows odometry between the 3sd "
+                              "scanner's sweeps 2 s apart (0: only with each scan, as amcl)"),
     "laser_likelihood_temperature": (1.0, "likelihood_field_prob: the product of the beams' likelihoods is raised "
                                           "to 1/this, as if this many beams of a sweep made one independent "
                                           "measurement (1: amcl's product)"),
@@ -118,6 +121,7 @@ class AmclParams:
     absolute_pose_timeout: float = PARAMETERS["absolute_pose_timeout"][0]
     absolute_pose_min_std: float = PARAMETERS["absolute_pose_min_std"][0]
     laser_likelihood_temperature: float = PARAMETERS["laser_likelihood_temperature"][0]
+    tf_publish_rate: float = PARAMETERS["tf_publish_rate"][0]
 
     def __post_init__(self):
         def check(name, ok, what):
@@ -132,6 +136,7 @@ class AmclParams:
         check("update_min_a", self.update_min_a >= 0.0, "must be >= 0")
         check("resample_interval", self.resample_interval >= 1, "must be >= 1")
         check("transform_tolerance", self.transform_tolerance >= 0.0, "must be >= 0")
+        check("tf_publish_rate", self.tf_publish_rate >= 0.0, "must be >= 0")
         check("recovery_alpha_slow", 0.0 <= self.recovery_alpha_slow <= 1.0, "must be in [0, 1]")
         check("recovery_alpha_fast", 0.0 <= self.recovery_alpha_fast <= 1.0, "must be in [0, 1]")
         check("recovery_alpha_fast",
