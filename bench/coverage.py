@@ -49,12 +49,15 @@ from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_planning.blade import BladeInterlock, BladeParams, disc_centre
 from automow_planning.plan import Cutter, Footprint, PlannerParams, cuttable_area, obstacles_from_map, plan_mow
 from rosshaun_description.dimensions import load_dimensions
+from rosshaun_navigation.move_base.params import LocalPlannerParams
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 from rosshaun_sim.simulation import SimConfig, Simulation
 from rosshaun_sim.world import Pose2D, load_world
 
-CRUISE = 0.30         # [m/s] follower's straight-line speed
-TURN_RATE = 1.2       # [rad/s] largest in-place / steering yaw rate
+# The follower keeps to move_base's configured limits (its local planner's defaults)
+_LIMITS = LocalPlannerParams()
+CRUISE = _LIMITS.max_vel_x           # [m/s] follower's straight-line speed
+TURN_RATE = _LIMITS.max_vel_theta    # [rad/s] largest in-place / steering yaw rate
 PHYSICS_DT = 0.02     # [s] the simulator's largest allowed step, to keep the bench short
 RELAY_LATENCY = 0.1   # [s] cutter_control's decision to the blade relay switching
 
@@ -189,8 +192,8 @@ class Covered:
 
 
 CORNER = 0.5          # [rad] heading change at a waypoint that is taken stopped, turning in place
-ACCEL = 0.5           # [m/s^2] along the path (the steppers follow 0.78 without step loss)
-YAW_ACCEL = 2.5       # [rad/s^2] turning in place
+ACCEL = _LIMITS.acc_lim_x            # [m/s^2] along the path
+YAW_ACCEL = _LIMITS.acc_lim_theta    # [rad/s^2] turning in place
 K_HEADING = 3.0       # [1/s] heading error gain
 K_LATERAL = 25.0      # [1/m^2] lateral error gain (with K_HEADING: critically damped at cruise)
 
@@ -237,7 +240,9 @@ def follow(sim, waypoints, max_time):
     CORNER, where it turns in place. A stretch between stops not done within 30 s + 10 s/m
     (path_planner's default goal timeout) is given up; returns how many were."""
     dims = sim.dims
-    pts, headings, lengths, curvature, stop = _segments(waypoints)
+    # move_base takes the robot from wherever it stands to the first waypoint: straight, here
+    p = sim.robot.pose
+    pts, headings, lengths, curvature, stop = _segments([SimpleNamespace(x=p.x, y=p.y)] + list(waypoints))
     given_up = 0
     n = len(lengths)
     j = 0
@@ -272,8 +277,16 @@ def follow(sim, waypoints, max_time):
                 break
             kappa = curvature[seg]
             v_target = min(CRUISE, math.sqrt(2.0 * ACCEL * remaining) + 0.02)
-            if abs(kappa) > 1e-6:
-                v_target = min(v_target, 0.8 * TURN_RATE / abs(kappa))
+            # brake in time (within ACCEL) for the arcs ahead, as for the stop at the end
+            ahead = max(0.0, length - along)
+            for m in range(seg, k + 1):
+                if m > seg and ahead > CRUISE ** 2 / (2.0 * ACCEL):
+                    break
+                if abs(curvature[m]) > 1e-6:
+                    v_arc = 0.8 * TURN_RATE / abs(curvature[m])
+                    v_target = min(v_target, math.sqrt(v_arc ** 2 + 2.0 * ACCEL * (ahead if m > seg else 0.0)))
+                if m > seg:
+                    ahead += lengths[m]
             v = min(v_target, v + ACCEL * sim.config.physics_dt)
             omega = v * kappa + K_HEADING * angle_diff(h, p.yaw) - K_LATERAL * v * lateral
             omega = max(-TURN_RATE, min(TURN_RATE, omega))

@@ -76,7 +76,7 @@ class PlannerParams:
     angle_step_deg: float = 5.0       # ~angle_step_deg [deg]: lane directions tried
     turn_cost_m: float = 2.0          # ~turn_cost_m [m]: a turn costs as much as this much driving
     transit_resolution: float = 0.10  # ~transit_resolution [m]: grid of the transit router
-    simplify_tolerance: float = 0.002  # ~simplify_tolerance [m]: lap rings thinned to this
+    simplify_tolerance: float = 0.001  # ~simplify_tolerance [m]: lap rings thinned to this
     tracking_margin: float = 0.002     # ~tracking_margin [m]: disc kept this far inside the cut area
 
     _RANGES = {
@@ -738,10 +738,29 @@ def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
     return wps
 
 
-def _nearest_ring_start(ring, p):
-    pts = np.asarray(ring[:-1])
-    i = int(np.argmin(np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1])))
-    return [tuple(q) for q in np.vstack([pts[i:], pts[:i], pts[i:i + 1]])]
+def _nearest_ring_start(ring, p, straight=0.4):
+    """The closed ring re-started at the point nearest ``p`` that lies on a straight edge at
+    least ``straight`` long, half that from its ends (so the lap neither starts nor ends at a
+    corner, where the robot would arrive facing one edge and leave along the other); a ring
+    without such an edge starts at its vertex nearest ``p``."""
+    pts = np.asarray(ring[:-1], dtype=float)
+    a, b = pts, np.roll(pts, -1, axis=0)
+    d = b - a
+    lengths = np.hypot(d[:, 0], d[:, 1])
+    best = None
+    for i in np.flatnonzero(lengths >= straight):
+        u = d[i] / lengths[i]
+        t = min(max(float((np.asarray(p) - a[i]) @ u), straight / 2), lengths[i] - straight / 2)
+        q = a[i] + t * u
+        dist = math.hypot(q[0] - p[0], q[1] - p[1])
+        if best is None or dist < best[0]:
+            best = (dist, i, tuple(q))
+    if best is None:
+        i = int(np.argmin(np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1])))
+        return [tuple(q) for q in np.vstack([pts[i:], pts[:i], pts[i:i + 1]])]
+    _, i, q = best
+    order = np.vstack([pts[i + 1:], pts[:i + 1]])
+    return [q] + [tuple(v) for v in order] + [q]
 
 
 def _u_turn(a, b, heading_sign, cutter: Cutter):

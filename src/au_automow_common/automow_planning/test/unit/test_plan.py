@@ -9,7 +9,7 @@ from shapely.geometry import LineString, Point, Polygon
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_maps.geometry import grow, shrink
 from automow_planning.plan import (CORNER_SPLIT, Cutter, Footprint, PlanError, PlannerParams, TransitRouter,
-                                   body_conflicts, choose_angle, cuttable_area, decompose, lanes,
+                                   _nearest_ring_start, body_conflicts, choose_angle, cuttable_area, decompose, lanes,
                                    obstacles_from_map, plan_mow, swaths)
 from rosshaun_description.dimensions import load_dimensions
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
@@ -201,3 +201,17 @@ def test_each_lane_is_driven_with_the_disc_on_its_line(scene):
             x = wp.x + math.cos(wp.yaw) * CUTTER.x - math.sin(wp.yaw) * CUTTER.y
             y = wp.y + math.sin(wp.yaw) * CUTTER.x + math.cos(wp.yaw) * CUTTER.y
             assert (x, y) == pytest.approx(disc, abs=1e-9)
+
+
+def test_a_lap_starts_and_ends_on_a_straight_edge_not_at_a_corner():
+    """Started at a corner, the robot would arrive there facing one edge and leave along the
+    other: base_link's first stretch would run askew and the disc miss the edge's outer row."""
+    ring = [(0.0, 0.0), (10.0, 0.0), (10.0, 5.0), (0.0, 5.0), (0.0, 0.0)]
+    tour = _nearest_ring_start(ring, (-1.0, -1.0))
+    assert tour[0] == tour[-1] == pytest.approx((0.2, 0.0))
+    assert tour[1:-1] == [(10.0, 0.0), (10.0, 5.0), (0.0, 5.0), (0.0, 0.0)]
+    assert _nearest_ring_start(ring, (4.0, 6.0))[0] == pytest.approx((4.0, 5.0))
+    # a ring of short chords only (a circle's buffer) starts at its nearest vertex
+    circle = list(Point(0.0, 0.0).buffer(1.0, 16).exterior.coords)
+    start = _nearest_ring_start(circle, (2.0, 0.0))
+    assert start[0] == start[-1] == pytest.approx((1.0, 0.0))
