@@ -3,8 +3,8 @@
 The blade may spin only while all of these hold, checked on every tick:
 
 * the whole cutter disc lies inside the cut area (not just its centre, not the boundary), now
-  and where the robot's current motion takes it within ``lookahead`` seconds (decisions are
-  sent only every 1 / ``rate`` s, and the relay takes time);
+  and where the robot's current motion - its arc, or straight on - takes it within
+  ``lookahead`` seconds (decisions are sent only every 1 / ``rate`` s, and the relay takes time);
 * the controller reports RUN or MOW on ``ardu_status`` (so BLOCKED after a bumper hit, ERROR
   after an e-stop, IDLE, SLEEP and INIT are never overridden), and that report is fresh;
 * the robot's pose is fresh and localization is confident: the largest eigenvalue of amcl's
@@ -120,7 +120,10 @@ class BladeInterlock:
         if not self.disc_inside(pose):
             return Decision(False, "cutter disc not inside the cut area")
         if velocity is not None and p.lookahead > 0.0:
-            for k in range(1, LOOKAHEAD_SAMPLES + 1):
-                if not self.disc_inside(predict(pose, velocity, p.lookahead * k / LOOKAHEAD_SAMPLES)):
-                    return Decision(False, "cutter disc about to leave the cut area")
+            # along the current arc and straight on: a local planner leaving an arc straightens
+            # out, which can swing the disc out where the arc alone would keep it in
+            for motion in (velocity, (velocity[0], 0.0)):
+                for k in range(1, LOOKAHEAD_SAMPLES + 1):
+                    if not self.disc_inside(predict(pose, motion, p.lookahead * k / LOOKAHEAD_SAMPLES)):
+                        return Decision(False, "cutter disc about to leave the cut area")
         return Decision(True, "inside the cut area")

@@ -69,7 +69,7 @@ def read_ranged_params(cls, get):
 class PlannerParams:
     """path_planner's plan parameters. ``from_params(get)`` reads and validates them."""
 
-    overlap: float = 0.03             # ~overlap [m]: lane spacing = cutter diameter - overlap
+    overlap: float = 0.02             # ~overlap [m]: lane spacing = cutter diameter - overlap
     perimeter_laps: int = 1           # ~perimeter_laps: rings along the edges before the lanes
     body_clearance: float = 0.05      # ~body_clearance [m]: robot outline to an occupied map cell
     occupied_threshold: int = 65      # ~occupied_threshold: map cells >= this are obstacles
@@ -77,7 +77,7 @@ class PlannerParams:
     turn_cost_m: float = 2.0          # ~turn_cost_m [m]: a turn costs as much as this much driving
     transit_resolution: float = 0.10  # ~transit_resolution [m]: grid of the transit router
     simplify_tolerance: float = 0.001  # ~simplify_tolerance [m]: lap rings thinned to this
-    tracking_margin: float = 0.002     # ~tracking_margin [m]: disc kept this far inside the cut area
+    tracking_margin: float = 0.001     # ~tracking_margin [m]: disc kept this far inside the cut area
 
     _RANGES = {
         "overlap": (0.0, 1.0), "perimeter_laps": (0, 20), "body_clearance": (0.0, 2.0),
@@ -278,12 +278,15 @@ class _BaseCheck:
         self._obstacles = obstacles
         self._distance = distance
 
+    def _clear(self, geom):
+        return self._obstacles.is_empty or self._obstacles.distance(geom) >= self._distance - EDGE_EPS
+
     def point_ok(self, p):
-        return self._safety.contains(Point(p)) and self._obstacles.distance(Point(p)) >= self._distance - EDGE_EPS
+        return self._safety.contains(Point(p)) and self._clear(Point(p))
 
     def line_ok(self, a, b):
         line = LineString([a, b])
-        return self._safety.contains(line) and self._obstacles.distance(line) >= self._distance - EDGE_EPS
+        return self._safety.contains(line) and self._clear(line)
 
 
 def island_laps(obstacles, domain, safety, cutter: Cutter, footprint: Footprint, spacing, body_clearance,
@@ -796,6 +799,12 @@ def _u_turn(a, b, heading_sign, cutter: Cutter):
     return [(disc_of(p, h), h, p) for p, h in out]
 
 
+def _line_step(cells):
+    """The distance between neighbouring lane lines (they are evenly spread)."""
+    vs = sorted({v for cell in cells for v, _, _ in cell})
+    return float(np.median(np.diff(vs))) if len(vs) > 1 else 0.0
+
+
 def turn_start_base(disc, heading_sign, cutter: Cutter):
     """base_link at a lane's end in the lane frame (facing along the lane)."""
     return (disc[0] - heading_sign * cutter.x, disc[1] - heading_sign * cutter.y)
@@ -866,7 +875,34 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     cells = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs if t1 - t0 > 2 * end_trim + EDGE_EPS])
                        for v, segs in lanes(lane_area, angle, spacing)])
     n_lanes = sum(len(c) for c in cells)
+    base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(),
+                            footprint.turn_radius + params.body_clearance)
+    step = _line_step(cells)
+
+    def u_turn(end, before_end, nxt):
+        """Join the lane ending at ``end`` (lane frame; ``before_end`` its start) to the lane
+        starting at ``nxt`` on a neighbouring line, heading back, by a U-turn driven without
+        stopping, if base_link stays in the safety zone with the turning body clear of every
+        obstacle. Appends it to the path; False if it does not fit."""
+        heading_sign = 1.0 if end[0] > before_end[0] else -1.0
+        if abs(abs(nxt[1] - end[1]) - step) > 0.25 * step:
+            return False
+        turn = _u_turn(end, nxt, heading_sign, cutter)
+        bases = [tuple(p) for p in _rotate([t[2] for t in turn], angle)]
+        start_base = tuple(_rotate([turn_start_base(end, heading_sign, cutter)], angle)[0])
+        if not all(base_check.line_ok(p, q) for p, q in zip([start_base] + bases[:-1], bases)):
+            return False
+        discs = [tuple(p) for p in _rotate([t[0] for t in turn], angle)]
+        discs[-1] = tuple(_rotate([nxt], angle)[0])
+        for d, t in zip(discs, turn):
+            fixed_yaw[d] = t[1] + angle
+        fixed_yaw[path[-1]] = (0.0 if heading_sign > 0 else math.pi) + angle
+        path.extend(discs)
+        kinds.extend(["turn"] * len(discs))
+        return True
+
     todo = list(range(len(cells)))
+    last_lane = None   # (end, start) of the lane just mown, in the lane frame
     while todo:
         ref = here if here is not None else tuple(_rotate(_zigzag(cells[todo[0]], False, False)[0], angle))
         options = []
@@ -875,29 +911,29 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
                 for right in (False, True):
                     local = _zigzag(cells[ci], rev, right)
                     pts = _rotate(local, angle)
-                    options.append((math.hypot(pts[0][0] - ref[0], pts[0][1] - ref[1]), ci, local))
-        _, ci, local = min(options, key=lambda o: o[0])
+                    # a cell that starts on the neighbouring line, heading back, is joined by a
+                    # U-turn: prefer it to any transit
+                    adjacent = (last_lane is not None and abs(abs(local[0][1] - last_lane[0][1]) - step) < 0.25 * step
+                                and (local[1][0] - local[0][0]) * (last_lane[0][0] - last_lane[1][0]) < 0.0)
+                    dist = math.hypot(pts[0][0] - ref[0], pts[0][1] - ref[1])
+                    options.append((0 if adjacent else 1, dist, ci, local))
+        options.sort(key=lambda o: o[:2])
+        for rank, _, ci, local in options:
+            if rank == 0 and u_turn(last_lane[0], last_lane[1], local[0]):
+                break
+        else:
+            _, _, ci, local = min(options, key=lambda o: o[1])
+            if not go_to(tuple(_rotate([local[0]], angle)[0]), "transit"):
+                todo.remove(ci)
+                continue
         todo.remove(ci)
         pts = [tuple(p) for p in _rotate(local, angle)]
-        if not go_to(pts[0], "transit"):
-            continue
         for k in range(1, len(pts)):
             if k % 2 == 1:
                 path.append(pts[k])
                 kinds.append("lane")
                 continue
-            heading_sign = 1.0 if local[k - 1][0] > local[k - 2][0] else -1.0
-            turn = _u_turn(local[k - 1], local[k], heading_sign, cutter)
-            bases = [tuple(p) for p in _rotate([t[2] for t in turn], angle)]
-            start_base = tuple(_rotate([turn_start_base(local[k - 1], heading_sign, cutter)], angle)[0])
-            if all(router.visible(p, q) for p, q in zip([start_base] + bases[:-1], bases)):
-                discs = [tuple(p) for p in _rotate([t[0] for t in turn], angle)]
-                discs[-1] = pts[k]
-                for d, t in zip(discs, turn):
-                    fixed_yaw[d] = t[1] + angle
-                fixed_yaw[path[-1]] = (0.0 if heading_sign > 0 else math.pi) + angle
-                path.extend(discs)
-                kinds.extend(["turn"] * len(discs))
+            if u_turn(local[k - 1], local[k - 2], local[k]):
                 continue
             route = router.route(path[-1], pts[k])
             if route is None:
@@ -905,6 +941,7 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             for q in route[1:]:
                 path.append(tuple(q))
                 kinds.append("turn")
+        last_lane = (local[-1], local[-2]) if len(local) >= 2 and kinds[-1] == "lane" else None
         here = path[-1]
 
     inside = prep(domain.buffer(EDGE_EPS))

@@ -75,3 +75,20 @@ def test_predict_and_velocity_are_inverse():
     for velocity in [(0.3, 0.0), (0.2, 0.8), (0.0, -1.0)]:
         ahead = predict(pose, velocity, 0.5)
         assert velocity_between(pose, ahead, 0.5) == pytest.approx(velocity, abs=1e-6)
+
+
+def test_look_ahead_also_checks_straight_on():
+    """Curving away from the edge, the disc would stay in; a local planner leaving the arc
+    drives straight on, and that takes the disc out within the look-ahead: off already."""
+    check = BladeInterlock(CUT_AREA, CUTTER, PARAMS)
+    # base_link heading straight for the east edge, disc rim 0.045 inside it
+    pose = (10.0 - 0.15 - 0.12 - 0.045, 1.0, 0.0)
+    straight = check.decide(10.0, pose, 10.0, MOW, 10.0, 0.01, velocity=(0.3, 0.0))
+    assert not straight.on
+    # turning hard to the left the arc keeps the disc inside for the whole look-ahead ...
+    arc = (0.3, 4.0)
+    assert all(check.disc_inside(predict(pose, arc, PARAMS.lookahead * k / 3)) for k in range(1, 4))
+    # ... but straight on it would not: the blade stays off
+    assert not check.decide(10.0, pose, 10.0, MOW, 10.0, 0.01, velocity=arc).on
+    # far from the edge the same arc is fine
+    assert check.decide(10.0, (2.0, 1.0, 0.0), 10.0, MOW, 10.0, 0.01, velocity=arc).on
