@@ -5,6 +5,7 @@ The blade may spin only while all of these hold, checked on every tick:
 * the whole cutter disc lies inside the cut area (not just its centre, not the boundary), now
   and where the robot's current motion - its arc, or straight on - takes it within
   ``lookahead`` seconds (decisions are sent only every 1 / ``rate`` s, and the relay takes time);
+  a robot at a standstill may also start to turn in place either way (at ``yaw_acceleration``);
 * the controller reports RUN or MOW on ``ardu_status`` (so BLOCKED after a bumper hit, ERROR
   after an e-stop, IDLE, SLEEP and INIT are never overridden), and that report is fresh;
 * the robot's pose is fresh and localization is confident: the largest eigenvalue of amcl's
@@ -26,6 +27,7 @@ from shapely.prepared import prep
 from .plan import Cutter, read_ranged_params
 
 LOOKAHEAD_SAMPLES = 3  # points checked along the predicted arc (a turn can swing out and back)
+STANDSTILL = 0.05      # [m/s] slower than this, the robot may be about to turn in place
 RUN = 2   # rosshaun_msgs/ControllerState.RUN
 MOW = 3   # rosshaun_msgs/ControllerState.MOW
 
@@ -40,8 +42,11 @@ class BladeParams:
     covariance_timeout: float = 30.0     # ~covariance_timeout [s]: older amcl_pose -> blade off
     rate: float = 20.0                   # ~rate [Hz]: decisions sent to state_mux (timeout 1.5 s)
     lookahead: float = 0.2               # ~lookahead [s]: the disc must stay inside this far ahead
+    yaw_acceleration: float = 1.5        # ~yaw_acceleration [rad/s^2]: a stopped robot may start to turn
+                                         # in place this fast (move_base's acc_lim_theta)
 
     _RANGES = {"max_position_variance": (1e-6, 100.0), "pose_timeout": (0.01, 10.0), "lookahead": (0.0, 5.0),
+               "yaw_acceleration": (0.0, 100.0),
                "status_timeout": (0.01, 10.0), "covariance_timeout": (0.1, 3600.0), "rate": (1.0, 100.0)}
 
     @classmethod
@@ -122,7 +127,14 @@ class BladeInterlock:
         if velocity is not None and p.lookahead > 0.0:
             # along the current arc and straight on: a local planner leaving an arc straightens
             # out, which can swing the disc out where the arc alone would keep it in
-            for motion in (velocity, (velocity[0], 0.0)):
+            motions = [velocity, (velocity[0], 0.0)]
+            if abs(velocity[0]) < STANDSTILL:
+                # a stopped robot (a corner, a lap's start) may start to turn in place either way
+                # at any moment: the decision reaches the relay before the turn shows in velocity
+                t = p.lookahead
+                turn = abs(velocity[1]) + 0.5 * p.yaw_acceleration * t
+                motions += [(0.0, turn), (0.0, -turn)]
+            for motion in motions:
                 for k in range(1, LOOKAHEAD_SAMPLES + 1):
                     if not self.disc_inside(predict(pose, motion, p.lookahead * k / LOOKAHEAD_SAMPLES)):
                         return Decision(False, "cutter disc about to leave the cut area")

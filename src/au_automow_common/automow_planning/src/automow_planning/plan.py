@@ -662,14 +662,14 @@ class TransitRouter:
 
 # --- putting it together ---------------------------------------------------------------------
 
-def _split_corners(points, kinds, threshold, fixed_yaw, cutter: Cutter, inside, rejoin=0.4):
+def _split_corners(points, kinds, threshold, fixed_yaw):
     """Every vertex where the path turns by more than ``threshold`` twice: the robot stops there
     and turns in place, and ``_to_waypoints`` places it once for the way in and once for the way
-    out, so the disc is on both segments' lines (not cutting the corner short). Where the short
-    hop between the two would swing the disc out of the domain (``inside`` false; a convex
-    corner at the lawn's edge), the robot only turns on the spot instead and the disc rejoins
-    the next segment's line ``rejoin`` metres on (one more point there), leaving a thin wedge
-    uncut. Points in ``fixed_yaw`` (their heading is known) stay as they are."""
+    out, so the disc is on both segments' lines (not cutting the corner short). At a convex
+    corner of the lawn's edge the short hop between the two swings the disc out of the cut area
+    (the blade interlock stops it for that moment); base_link stays within one cutter offset of
+    the corner, inside the safety zone. Points in ``fixed_yaw`` (their heading is known) stay as
+    they are."""
     out_pts, out_kinds = points[:1], kinds[:1]
     for i in range(1, len(points)):
         out_pts.append(points[i])
@@ -680,20 +680,9 @@ def _split_corners(points, kinds, threshold, fixed_yaw, cutter: Cutter, inside, 
         if b in fixed_yaw or a == b or b == c:
             continue
         h0, h1 = math.atan2(b[1] - a[1], b[0] - a[0]), math.atan2(c[1] - b[1], c[0] - b[0])
-        if abs(math.atan2(math.sin(h1 - h0), math.cos(h1 - h0))) <= threshold:
-            continue
-        base_in = _base_at(b, h0, cutter)
-        base_out = _base_at(b, h1, cutter)
-        hop = math.atan2(base_out[1] - base_in[1], base_out[0] - base_in[0])
-        if all(inside(_disc_at(p, (math.cos(hop), math.sin(hop)), cutter)) for p in (base_in, base_out)):
+        if abs(math.atan2(math.sin(h1 - h0), math.cos(h1 - h0))) > threshold:
             out_pts.append(points[i])
             out_kinds.append("turn")
-            continue
-        fixed_yaw[b] = h0
-        length = math.hypot(c[0] - b[0], c[1] - b[1])
-        if length > 1.5 * rejoin:
-            out_pts.append((b[0] + rejoin * math.cos(h1), b[1] + rejoin * math.sin(h1)))
-            out_kinds.append(kinds[i + 1])
     return out_pts, out_kinds
 
 
@@ -944,8 +933,7 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         last_lane = (local[-1], local[-2]) if len(local) >= 2 and kinds[-1] == "lane" else None
         here = path[-1]
 
-    inside = prep(domain.buffer(EDGE_EPS))
-    path, kinds = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw, cutter, lambda p: inside.contains(Point(p)))
+    path, kinds = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw)
     return Plan(waypoints=_to_waypoints(path, kinds, cutter, fixed_yaw), disc_path=path, domain=domain,
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
                 islands=len(islands), islands_skipped=islands_skipped)

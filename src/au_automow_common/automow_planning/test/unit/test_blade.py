@@ -92,3 +92,16 @@ def test_look_ahead_also_checks_straight_on():
     assert not check.decide(10.0, pose, 10.0, MOW, 10.0, 0.01, velocity=arc).on
     # far from the edge the same arc is fine
     assert check.decide(10.0, (2.0, 1.0, 0.0), 10.0, MOW, 10.0, 0.01, velocity=arc).on
+
+
+def test_a_stopped_robot_next_to_the_edge_may_turn_either_way():
+    """Stopped with the disc rim 2 mm inside the edge (a lap's corner), a turn in place about to
+    start would swing the disc out before the relay opens: off; driving on along the edge, on."""
+    check = BladeInterlock(CUT_AREA, CUTTER, PARAMS)
+    along = (10.0 - 0.15 - 0.002, 3.0 - 0.12, math.pi / 2)  # facing north along the east edge
+    assert check.disc_inside(along)
+    assert check.decide(10.0, along, 10.0, MOW, 10.0, 0.01, velocity=(0.3, 0.0)).on
+    stopped = check.decide(10.0, along, 10.0, MOW, 10.0, 0.01, velocity=(0.0, 0.0))
+    assert not stopped.on and "about to leave" in stopped.reason
+    # well inside, a stopped robot keeps its blade
+    assert check.decide(10.0, (2.0, 1.0, 0.0), 10.0, MOW, 10.0, 0.01, velocity=(0.0, 0.0)).on

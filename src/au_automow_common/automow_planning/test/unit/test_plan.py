@@ -215,3 +215,18 @@ def test_a_lap_starts_and_ends_on_a_straight_edge_not_at_a_corner():
     circle = list(Point(0.0, 0.0).buffer(1.0, 16).exterior.coords)
     start = _nearest_ring_start(circle, (2.0, 0.0))
     assert start[0] == start[-1] == pytest.approx((1.0, 0.0))
+
+
+def test_the_lap_reaches_into_convex_corners_with_the_disc():
+    """At a convex corner of the lawn the disc goes right into the corner along one edge and
+    leaves it along the other (base_link hops between the two in place): no corner left uncut."""
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (8, 0), (8, 5), (0, 5)]]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0))
+    corners = [(x, y) for x, y in plan.domain.exterior.coords[:-1]]
+    assert len(corners) == 4
+    discs = [(w.x + CUTTER.x * math.cos(w.yaw), w.y + CUTTER.x * math.sin(w.yaw), w.yaw) for w in plan.waypoints]
+    for cx, cy in corners:
+        yaws = {round(math.degrees(yaw)) % 360 for x, y, yaw in discs if math.hypot(x - cx, y - cy) < 0.005}
+        assert len(yaws) >= 2, (cx, cy, yaws)     # arriving along one edge, leaving along the other
+    for w in plan.waypoints:
+        assert zones.safety.buffer(1e-6).contains(Point(w.x, w.y))
