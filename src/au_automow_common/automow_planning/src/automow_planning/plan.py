@@ -39,6 +39,7 @@ from rosshaun_description.dimensions import load_dimensions
 # Safety margin kept from the domain's edge by everything the planner emits, against round-off.
 EDGE_EPS = 1e-3
 U_TURN_SEGMENTS = 12   # chords of the half circle between two lanes (15 degrees each)
+STRAIGHT_EDGE = 0.25   # [m] a lap segment this long (and 3x its neighbour) is an edge, not an arc
 CORNER_SPLIT = 0.5     # [rad] a turn sharper than this is a stop to turn in place (see _split_corners)
 
 
@@ -205,13 +206,16 @@ def mow_domain(safety, cut_area, cutter: Cutter, obstacles=None, obstacle_cleara
 
 
 def cuttable_area(cut_area, obstacles, cutter: Cutter, footprint: Footprint, body_clearance):
-    """The cut area minus the ground the blade cannot physically reach: around each map obstacle
-    (a trunk, the shrub) the body keeps ``body_clearance``, and the disc sits under the body at
-    least ``footprint.overhang(cutter)`` from its outline (0.08 m at the sides for Rosshaun), so
-    the ring that wide around every obstacle stays uncut whatever the plan."""
+    """The cut area minus the ground the blade cannot physically reach: what no disc lying wholly
+    inside the cut area covers (the corners of a round disc in a square corner, strips narrower
+    than the disc), and around each map obstacle (a trunk, the shrub) the ring where the body
+    keeps ``body_clearance`` and the disc sits under the body at least
+    ``footprint.overhang(cutter)`` from its outline (0.08 m at the sides for Rosshaun): that
+    ring stays uncut whatever the plan."""
+    reachable = union([grow(shrink(cut_area, cutter.radius), cutter.radius)]).intersection(cut_area)
     if obstacles is None or obstacles.is_empty:
-        return cut_area
-    return union([cut_area.difference(grow(obstacles, footprint.overhang(cutter) + body_clearance))])
+        return union([reachable])
+    return union([reachable.difference(grow(obstacles, footprint.overhang(cutter) + body_clearance))])
 
 
 def reachable_area(domain, cutter: Cutter):
@@ -717,9 +721,13 @@ def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
         elif i > 0 and points[i - 1] == points[i] and i + 1 < n:
             candidates = candidates[1:]                       # corner, way out
         if len(candidates) == 2 and not (candidates[0][0] or candidates[1][0]) and min(candidates[0][1], candidates[1][1]) > 0:
-            # a smooth bend (an arc, a ring): face the bisector, so the base path is as smooth
-            dx = sum(c[2][0] / c[1] for c in candidates)
-            dy = sum(c[2][1] / c[1] for c in candidates)
+            # a smooth bend (an arc, a ring): face the bisector, so the base path is as smooth;
+            # where a straight edge meets an arc, along the edge (else base_link's path along
+            # the whole edge would be askew by the disc's swing)
+            longer, shorter = max(candidates, key=lambda c: c[1]), min(candidates, key=lambda c: c[1])
+            weights = (1.0, 0.0) if longer[1] >= max(STRAIGHT_EDGE, 3.0 * shorter[1]) else (1.0, 1.0)
+            dx = sum(w * c[2][0] / c[1] for w, c in zip(weights, (longer, shorter)))
+            dy = sum(w * c[2][1] / c[1] for w, c in zip(weights, (longer, shorter)))
             if math.hypot(dx, dy) < 1e-6:
                 dx, dy = max(candidates, key=lambda c: c[:2])[2]
         else:

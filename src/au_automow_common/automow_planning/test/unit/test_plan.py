@@ -230,3 +230,25 @@ def test_the_lap_reaches_into_convex_corners_with_the_disc():
         assert len(yaws) >= 2, (cx, cy, yaws)     # arriving along one edge, leaving along the other
     for w in plan.waypoints:
         assert zones.safety.buffer(1e-6).contains(Point(w.x, w.y))
+
+
+def test_cuttable_area_leaves_out_what_no_disc_inside_reaches():
+    """A round disc wholly inside a square cut area misses its four corners, r^2 (1 - pi/4)
+    each; nothing else is left out where there are no obstacles."""
+    cut = Polygon([(0, 0), (4, 0), (4, 3), (0, 3)])
+    cuttable = cuttable_area(cut, None, CUTTER, FOOTPRINT, 0.05)
+    corner = CUTTER.radius ** 2 * (1 - math.pi / 4)
+    assert cuttable.area == pytest.approx(cut.area - 4 * corner, rel=1e-3)
+    assert not cuttable.contains(Point(0.01, 0.01)) and cuttable.contains(Point(2.0, 0.01))
+
+
+def test_the_lap_runs_parallel_to_a_long_edge_up_to_an_arc():
+    """Where a long straight edge of the lap meets the arc of a concave corner, base_link faces
+    along the edge at its end (not between edge and arc): its path along the edge is not askew."""
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (8, 0), (8, 3), (4, 3), (4, 6), (0, 6)]]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0))
+    laps = [w for w in plan.waypoints if w.kind == "lap"]
+    edge_y = 3.0 - ZoneParams().cut_offset - CUTTER.radius - PlannerParams().tracking_margin - 0.001 - 0.0005
+    on_edge = [w for w in laps if abs(w.y - edge_y) < 0.01 and 4.05 < w.x < 8.0]
+    assert on_edge
+    assert all(abs(math.sin(w.yaw)) < 1e-3 and w.y == pytest.approx(edge_y, abs=5e-4) for w in on_edge)
