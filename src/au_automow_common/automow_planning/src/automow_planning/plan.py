@@ -39,6 +39,7 @@ from rosshaun_description.dimensions import load_dimensions
 # Safety margin kept from the domain's edge by everything the planner emits, against round-off.
 EDGE_EPS = 1e-3
 U_TURN_SEGMENTS = 12   # chords of the half circle between two lanes (15 degrees each)
+STRAIGHT_EDGE = 0.25   # [m] a lap segment this long (and 3x its neighbour) is an edge, not an arc
 CORNER_SPLIT = 0.5     # [rad] a turn sharper than this is a stop to turn in place (see _split_corners)
 
 
@@ -69,15 +70,15 @@ def read_ranged_params(cls, get):
 class PlannerParams:
     """path_planner's plan parameters. ``from_params(get)`` reads and validates them."""
 
-    overlap: float = 0.03             # ~overlap [m]: lane spacing = cutter diameter - overlap
+    overlap: float = 0.02             # ~overlap [m]: lane spacing = cutter diameter - overlap
     perimeter_laps: int = 1           # ~perimeter_laps: rings along the edges before the lanes
     body_clearance: float = 0.05      # ~body_clearance [m]: robot outline to an occupied map cell
     occupied_threshold: int = 65      # ~occupied_threshold: map cells >= this are obstacles
     angle_step_deg: float = 5.0       # ~angle_step_deg [deg]: lane directions tried
     turn_cost_m: float = 2.0          # ~turn_cost_m [m]: a turn costs as much as this much driving
     transit_resolution: float = 0.10  # ~transit_resolution [m]: grid of the transit router
-    simplify_tolerance: float = 0.002  # ~simplify_tolerance [m]: lap rings thinned to this
-    tracking_margin: float = 0.002     # ~tracking_margin [m]: disc kept this far inside the cut area
+    simplify_tolerance: float = 0.001  # ~simplify_tolerance [m]: lap rings thinned to this
+    tracking_margin: float = 0.001     # ~tracking_margin [m]: disc kept this far inside the cut area
 
     _RANGES = {
         "overlap": (0.0, 1.0), "perimeter_laps": (0, 20), "body_clearance": (0.0, 2.0),
@@ -205,13 +206,16 @@ def mow_domain(safety, cut_area, cutter: Cutter, obstacles=None, obstacle_cleara
 
 
 def cuttable_area(cut_area, obstacles, cutter: Cutter, footprint: Footprint, body_clearance):
-    """The cut area minus the ground the blade cannot physically reach: around each map obstacle
-    (a trunk, the shrub) the body keeps ``body_clearance``, and the disc sits under the body at
-    least ``footprint.overhang(cutter)`` from its outline (0.08 m at the sides for Rosshaun), so
-    the ring that wide around every obstacle stays uncut whatever the plan."""
+    """The cut area minus the ground the blade cannot physically reach: what no disc lying wholly
+    inside the cut area covers (the corners of a round disc in a square corner, strips narrower
+    than the disc), and around each map obstacle (a trunk, the shrub) the ring where the body
+    keeps ``body_clearance`` and the disc sits under the body at least
+    ``footprint.overhang(cutter)`` from its outline (0.08 m at the sides for Rosshaun): that
+    ring stays uncut whatever the plan."""
+    reachable = union([grow(shrink(cut_area, cutter.radius), cutter.radius)]).intersection(cut_area)
     if obstacles is None or obstacles.is_empty:
-        return cut_area
-    return union([cut_area.difference(grow(obstacles, footprint.overhang(cutter) + body_clearance))])
+        return union([reachable])
+    return union([reachable.difference(grow(obstacles, footprint.overhang(cutter) + body_clearance))])
 
 
 def reachable_area(domain, cutter: Cutter):
@@ -278,12 +282,15 @@ class _BaseCheck:
         self._obstacles = obstacles
         self._distance = distance
 
+    def _clear(self, geom):
+        return self._obstacles.is_empty or self._obstacles.distance(geom) >= self._distance - EDGE_EPS
+
     def point_ok(self, p):
-        return self._safety.contains(Point(p)) and self._obstacles.distance(Point(p)) >= self._distance - EDGE_EPS
+        return self._safety.contains(Point(p)) and self._clear(Point(p))
 
     def line_ok(self, a, b):
         line = LineString([a, b])
-        return self._safety.contains(line) and self._obstacles.distance(line) >= self._distance - EDGE_EPS
+        return self._safety.contains(line) and self._clear(line)
 
 
 def island_laps(obstacles, domain, safety, cutter: Cutter, footprint: Footprint, spacing, body_clearance,
@@ -659,14 +666,14 @@ class TransitRouter:
 
 # --- putting it together ---------------------------------------------------------------------
 
-def _split_corners(points, kinds, threshold, fixed_yaw, cutter: Cutter, inside, rejoin=0.4):
+def _split_corners(points, kinds, threshold, fixed_yaw):
     """Every vertex where the path turns by more than ``threshold`` twice: the robot stops there
     and turns in place, and ``_to_waypoints`` places it once for the way in and once for the way
-    out, so the disc is on both segments' lines (not cutting the corner short). Where the short
-    hop between the two would swing the disc out of the domain (``inside`` false; a convex
-    corner at the lawn's edge), the robot only turns on the spot instead and the disc rejoins
-    the next segment's line ``rejoin`` metres on (one more point there), leaving a thin wedge
-    uncut. Points in ``fixed_yaw`` (their heading is known) stay as they are."""
+    out, so the disc is on both segments' lines (not cutting the corner short). At a convex
+    corner of the lawn's edge the short hop between the two swings the disc out of the cut area
+    (the blade interlock stops it for that moment); base_link stays within one cutter offset of
+    the corner, inside the safety zone. Points in ``fixed_yaw`` (their heading is known) stay as
+    they are."""
     out_pts, out_kinds = points[:1], kinds[:1]
     for i in range(1, len(points)):
         out_pts.append(points[i])
@@ -677,20 +684,9 @@ def _split_corners(points, kinds, threshold, fixed_yaw, cutter: Cutter, inside, 
         if b in fixed_yaw or a == b or b == c:
             continue
         h0, h1 = math.atan2(b[1] - a[1], b[0] - a[0]), math.atan2(c[1] - b[1], c[0] - b[0])
-        if abs(math.atan2(math.sin(h1 - h0), math.cos(h1 - h0))) <= threshold:
-            continue
-        base_in = _base_at(b, h0, cutter)
-        base_out = _base_at(b, h1, cutter)
-        hop = math.atan2(base_out[1] - base_in[1], base_out[0] - base_in[0])
-        if all(inside(_disc_at(p, (math.cos(hop), math.sin(hop)), cutter)) for p in (base_in, base_out)):
+        if abs(math.atan2(math.sin(h1 - h0), math.cos(h1 - h0))) > threshold:
             out_pts.append(points[i])
             out_kinds.append("turn")
-            continue
-        fixed_yaw[b] = h0
-        length = math.hypot(c[0] - b[0], c[1] - b[1])
-        if length > 1.5 * rejoin:
-            out_pts.append((b[0] + rejoin * math.cos(h1), b[1] + rejoin * math.sin(h1)))
-            out_kinds.append(kinds[i + 1])
     return out_pts, out_kinds
 
 
@@ -725,9 +721,13 @@ def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
         elif i > 0 and points[i - 1] == points[i] and i + 1 < n:
             candidates = candidates[1:]                       # corner, way out
         if len(candidates) == 2 and not (candidates[0][0] or candidates[1][0]) and min(candidates[0][1], candidates[1][1]) > 0:
-            # a smooth bend (an arc, a ring): face the bisector, so the base path is as smooth
-            dx = sum(c[2][0] / c[1] for c in candidates)
-            dy = sum(c[2][1] / c[1] for c in candidates)
+            # a smooth bend (an arc, a ring): face the bisector, so the base path is as smooth;
+            # where a straight edge meets an arc, along the edge (else base_link's path along
+            # the whole edge would be askew by the disc's swing)
+            longer, shorter = max(candidates, key=lambda c: c[1]), min(candidates, key=lambda c: c[1])
+            weights = (1.0, 0.0) if longer[1] >= max(STRAIGHT_EDGE, 3.0 * shorter[1]) else (1.0, 1.0)
+            dx = sum(w * c[2][0] / c[1] for w, c in zip(weights, (longer, shorter)))
+            dy = sum(w * c[2][1] / c[1] for w, c in zip(weights, (longer, shorter)))
             if math.hypot(dx, dy) < 1e-6:
                 dx, dy = max(candidates, key=lambda c: c[:2])[2]
         else:
@@ -738,10 +738,29 @@ def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
     return wps
 
 
-def _nearest_ring_start(ring, p):
-    pts = np.asarray(ring[:-1])
-    i = int(np.argmin(np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1])))
-    return [tuple(q) for q in np.vstack([pts[i:], pts[:i], pts[i:i + 1]])]
+def _nearest_ring_start(ring, p, straight=0.4):
+    """The closed ring re-started at the point nearest ``p`` that lies on a straight edge at
+    least ``straight`` long, half that from its ends (so the lap neither starts nor ends at a
+    corner, where the robot would arrive facing one edge and leave along the other); a ring
+    without such an edge starts at its vertex nearest ``p``."""
+    pts = np.asarray(ring[:-1], dtype=float)
+    a, b = pts, np.roll(pts, -1, axis=0)
+    d = b - a
+    lengths = np.hypot(d[:, 0], d[:, 1])
+    best = None
+    for i in np.flatnonzero(lengths >= straight):
+        u = d[i] / lengths[i]
+        t = min(max(float((np.asarray(p) - a[i]) @ u), straight / 2), lengths[i] - straight / 2)
+        q = a[i] + t * u
+        dist = math.hypot(q[0] - p[0], q[1] - p[1])
+        if best is None or dist < best[0]:
+            best = (dist, i, tuple(q))
+    if best is None:
+        i = int(np.argmin(np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1])))
+        return [tuple(q) for q in np.vstack([pts[i:], pts[:i], pts[i:i + 1]])]
+    _, i, q = best
+    order = np.vstack([pts[i + 1:], pts[:i + 1]])
+    return [q] + [tuple(v) for v in order] + [q]
 
 
 def _u_turn(a, b, heading_sign, cutter: Cutter):
@@ -775,6 +794,12 @@ def _u_turn(a, b, heading_sign, cutter: Cutter):
     if not math.isclose(xe, bb[0], abs_tol=1e-9):
         out.append((bb, h_b))
     return [(disc_of(p, h), h, p) for p, h in out]
+
+
+def _line_step(cells):
+    """The distance between neighbouring lane lines (they are evenly spread)."""
+    vs = sorted({v for cell in cells for v, _, _ in cell})
+    return float(np.median(np.diff(vs))) if len(vs) > 1 else 0.0
 
 
 def turn_start_base(disc, heading_sign, cutter: Cutter):
@@ -847,7 +872,34 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     cells = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs if t1 - t0 > 2 * end_trim + EDGE_EPS])
                        for v, segs in lanes(lane_area, angle, spacing)])
     n_lanes = sum(len(c) for c in cells)
+    base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(),
+                            footprint.turn_radius + params.body_clearance)
+    step = _line_step(cells)
+
+    def u_turn(end, before_end, nxt):
+        """Join the lane ending at ``end`` (lane frame; ``before_end`` its start) to the lane
+        starting at ``nxt`` on a neighbouring line, heading back, by a U-turn driven without
+        stopping, if base_link stays in the safety zone with the turning body clear of every
+        obstacle. Appends it to the path; False if it does not fit."""
+        heading_sign = 1.0 if end[0] > before_end[0] else -1.0
+        if abs(abs(nxt[1] - end[1]) - step) > 0.25 * step:
+            return False
+        turn = _u_turn(end, nxt, heading_sign, cutter)
+        bases = [tuple(p) for p in _rotate([t[2] for t in turn], angle)]
+        start_base = tuple(_rotate([turn_start_base(end, heading_sign, cutter)], angle)[0])
+        if not all(base_check.line_ok(p, q) for p, q in zip([start_base] + bases[:-1], bases)):
+            return False
+        discs = [tuple(p) for p in _rotate([t[0] for t in turn], angle)]
+        discs[-1] = tuple(_rotate([nxt], angle)[0])
+        for d, t in zip(discs, turn):
+            fixed_yaw[d] = t[1] + angle
+        fixed_yaw[path[-1]] = (0.0 if heading_sign > 0 else math.pi) + angle
+        path.extend(discs)
+        kinds.extend(["turn"] * len(discs))
+        return True
+
     todo = list(range(len(cells)))
+    last_lane = None   # (end, start) of the lane just mown, in the lane frame
     while todo:
         ref = here if here is not None else tuple(_rotate(_zigzag(cells[todo[0]], False, False)[0], angle))
         options = []
@@ -856,29 +908,29 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
                 for right in (False, True):
                     local = _zigzag(cells[ci], rev, right)
                     pts = _rotate(local, angle)
-                    options.append((math.hypot(pts[0][0] - ref[0], pts[0][1] - ref[1]), ci, local))
-        _, ci, local = min(options, key=lambda o: o[0])
+                    # a cell that starts on the neighbouring line, heading back, is joined by a
+                    # U-turn: prefer it to any transit
+                    adjacent = (last_lane is not None and abs(abs(local[0][1] - last_lane[0][1]) - step) < 0.25 * step
+                                and (local[1][0] - local[0][0]) * (last_lane[0][0] - last_lane[1][0]) < 0.0)
+                    dist = math.hypot(pts[0][0] - ref[0], pts[0][1] - ref[1])
+                    options.append((0 if adjacent else 1, dist, ci, local))
+        options.sort(key=lambda o: o[:2])
+        for rank, _, ci, local in options:
+            if rank == 0 and u_turn(last_lane[0], last_lane[1], local[0]):
+                break
+        else:
+            _, _, ci, local = min(options, key=lambda o: o[1])
+            if not go_to(tuple(_rotate([local[0]], angle)[0]), "transit"):
+                todo.remove(ci)
+                continue
         todo.remove(ci)
         pts = [tuple(p) for p in _rotate(local, angle)]
-        if not go_to(pts[0], "transit"):
-            continue
         for k in range(1, len(pts)):
             if k % 2 == 1:
                 path.append(pts[k])
                 kinds.append("lane")
                 continue
-            heading_sign = 1.0 if local[k - 1][0] > local[k - 2][0] else -1.0
-            turn = _u_turn(local[k - 1], local[k], heading_sign, cutter)
-            bases = [tuple(p) for p in _rotate([t[2] for t in turn], angle)]
-            start_base = tuple(_rotate([turn_start_base(local[k - 1], heading_sign, cutter)], angle)[0])
-            if all(router.visible(p, q) for p, q in zip([start_base] + bases[:-1], bases)):
-                discs = [tuple(p) for p in _rotate([t[0] for t in turn], angle)]
-                discs[-1] = pts[k]
-                for d, t in zip(discs, turn):
-                    fixed_yaw[d] = t[1] + angle
-                fixed_yaw[path[-1]] = (0.0 if heading_sign > 0 else math.pi) + angle
-                path.extend(discs)
-                kinds.extend(["turn"] * len(discs))
+            if u_turn(local[k - 1], local[k - 2], local[k]):
                 continue
             route = router.route(path[-1], pts[k])
             if route is None:
@@ -886,10 +938,10 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             for q in route[1:]:
                 path.append(tuple(q))
                 kinds.append("turn")
+        last_lane = (local[-1], local[-2]) if len(local) >= 2 and kinds[-1] == "lane" else None
         here = path[-1]
 
-    inside = prep(domain.buffer(EDGE_EPS))
-    path, kinds = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw, cutter, lambda p: inside.contains(Point(p)))
+    path, kinds = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw)
     return Plan(waypoints=_to_waypoints(path, kinds, cutter, fixed_yaw), disc_path=path, domain=domain,
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
                 islands=len(islands), islands_skipped=islands_skipped)

@@ -9,7 +9,7 @@ from shapely.geometry import LineString, Point, Polygon
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_maps.geometry import grow, shrink
 from automow_planning.plan import (CORNER_SPLIT, Cutter, Footprint, PlanError, PlannerParams, TransitRouter,
-                                   body_conflicts, choose_angle, cuttable_area, decompose, lanes,
+                                   _nearest_ring_start, body_conflicts, choose_angle, cuttable_area, decompose, lanes,
                                    obstacles_from_map, plan_mow, swaths)
 from rosshaun_description.dimensions import load_dimensions
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
@@ -201,3 +201,54 @@ def test_each_lane_is_driven_with_the_disc_on_its_line(scene):
             x = wp.x + math.cos(wp.yaw) * CUTTER.x - math.sin(wp.yaw) * CUTTER.y
             y = wp.y + math.sin(wp.yaw) * CUTTER.x + math.cos(wp.yaw) * CUTTER.y
             assert (x, y) == pytest.approx(disc, abs=1e-9)
+
+
+def test_a_lap_starts_and_ends_on_a_straight_edge_not_at_a_corner():
+    """Started at a corner, the robot would arrive there facing one edge and leave along the
+    other: base_link's first stretch would run askew and the disc miss the edge's outer row."""
+    ring = [(0.0, 0.0), (10.0, 0.0), (10.0, 5.0), (0.0, 5.0), (0.0, 0.0)]
+    tour = _nearest_ring_start(ring, (-1.0, -1.0))
+    assert tour[0] == tour[-1] == pytest.approx((0.2, 0.0))
+    assert tour[1:-1] == [(10.0, 0.0), (10.0, 5.0), (0.0, 5.0), (0.0, 0.0)]
+    assert _nearest_ring_start(ring, (4.0, 6.0))[0] == pytest.approx((4.0, 5.0))
+    # a ring of short chords only (a circle's buffer) starts at its nearest vertex
+    circle = list(Point(0.0, 0.0).buffer(1.0, 16).exterior.coords)
+    start = _nearest_ring_start(circle, (2.0, 0.0))
+    assert start[0] == start[-1] == pytest.approx((1.0, 0.0))
+
+
+def test_the_lap_reaches_into_convex_corners_with_the_disc():
+    """At a convex corner of the lawn the disc goes right into the corner along one edge and
+    leaves it along the other (base_link hops between the two in place): no corner left uncut."""
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (8, 0), (8, 5), (0, 5)]]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0))
+    corners = [(x, y) for x, y in plan.domain.exterior.coords[:-1]]
+    assert len(corners) == 4
+    discs = [(w.x + CUTTER.x * math.cos(w.yaw), w.y + CUTTER.x * math.sin(w.yaw), w.yaw) for w in plan.waypoints]
+    for cx, cy in corners:
+        yaws = {round(math.degrees(yaw)) % 360 for x, y, yaw in discs if math.hypot(x - cx, y - cy) < 0.005}
+        assert len(yaws) >= 2, (cx, cy, yaws)     # arriving along one edge, leaving along the other
+    for w in plan.waypoints:
+        assert zones.safety.buffer(1e-6).contains(Point(w.x, w.y))
+
+
+def test_cuttable_area_leaves_out_what_no_disc_inside_reaches():
+    """A round disc wholly inside a square cut area misses its four corners, r^2 (1 - pi/4)
+    each; nothing else is left out where there are no obstacles."""
+    cut = Polygon([(0, 0), (4, 0), (4, 3), (0, 3)])
+    cuttable = cuttable_area(cut, None, CUTTER, FOOTPRINT, 0.05)
+    corner = CUTTER.radius ** 2 * (1 - math.pi / 4)
+    assert cuttable.area == pytest.approx(cut.area - 4 * corner, rel=1e-3)
+    assert not cuttable.contains(Point(0.01, 0.01)) and cuttable.contains(Point(2.0, 0.01))
+
+
+def test_the_lap_runs_parallel_to_a_long_edge_up_to_an_arc():
+    """Where a long straight edge of the lap meets the arc of a concave corner, base_link faces
+    along the edge at its end (not between edge and arc): its path along the edge is not askew."""
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (8, 0), (8, 3), (4, 3), (4, 6), (0, 6)]]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0))
+    laps = [w for w in plan.waypoints if w.kind == "lap"]
+    edge_y = 3.0 - ZoneParams().cut_offset - CUTTER.radius - PlannerParams().tracking_margin - 0.001 - 0.0005
+    on_edge = [w for w in laps if abs(w.y - edge_y) < 0.01 and 4.05 < w.x < 8.0]
+    assert on_edge
+    assert all(abs(math.sin(w.yaw)) < 1e-3 and w.y == pytest.approx(edge_y, abs=5e-4) for w in on_edge)
