@@ -7,6 +7,7 @@ import pytest
 from rosshaun_navigation.slam import GridSlam, ParamError, SlamParams, TileMap
 from rosshaun_navigation.slam import effective_sample_size, low_variance_resample, normalized_weights
 from rosshaun_navigation.slam.geometry import compose, relative
+from rosshaun_navigation.slam.matcher import LikelihoodField
 from rosshaun_navigation.slam.rbpf import Particle
 from rosshaun_navigation.slam.scan import prepare_scan
 from rosshaun_navigation.slam.tilemap import TILE
@@ -39,7 +40,7 @@ def _mapped_particle(params, pose, world):
 
 
 def test_scan_matcher_converges_from_a_known_offset():
-    params = SlamParams(maxUrange=MAX_RANGE)
+    params = SlamParams(maxUrange=MAX_RANGE, matchMinimumHits=1)  # a map of one scan: cells hit once
     world = room_world()
     truth = np.array([2.0, 2.0, 0.3])
     slam, particle = _mapped_particle(params, truth, world)
@@ -268,3 +269,25 @@ def test_parameters_are_validated_by_name():
     p = SlamParams.from_params(lambda name, default: 3.0 if name == "iterations" else default)
     assert p.iterations == 3 and isinstance(p.iterations, int)
     assert "`~maxUrange`" in SlamParams.table()
+
+
+def test_matcher_obstacles_are_cells_hit_twice_however_often_beams_crossed_them():
+    params = SlamParams()
+    tm = TileMap(params.delta)
+    window = tm.window(0, 0, 10, 10)
+    cols = window.shape[1]
+    once, twice_grazed, solid = 2 * cols + 2, 5 * cols + 5, 8 * cols + 8
+    # a stray echo (one hit), a wall cell hit twice and crossed by 18 beams (hits/visits 0.1, free in
+    # the published map), a wall cell hit 5 times
+    tm.add(window, np.array([once, twice_grazed, twice_grazed] + [solid] * 5), np.array([twice_grazed] * 18))
+    field = LikelihoodField(tm.window(0, 0, 10, 10), params.delta, params.matchThreshold, params.kernelSize,
+                            params.matchMinimumHits)
+    centre = lambda cell: ((cell % cols + 0.5) * params.delta, (cell // cols + 0.5) * params.delta)
+    d = [float(field.distances_at(*map(np.atleast_1d, centre(c)))[0]) for c in (once, twice_grazed, solid)]
+    assert d[0] == pytest.approx(field.radius)  # the stray echo attracts nothing
+    assert d[1] == pytest.approx(0.0) and d[2] == pytest.approx(0.0)
+    published = tm.to_occupancy(params.occ_thresh)  # keeps gmapping's rule
+    c, r = published.world_to_cell(*map(np.atleast_1d, centre(twice_grazed)))
+    assert not published.occupied()[r[0], c[0]]
+    c, r = published.world_to_cell(*map(np.atleast_1d, centre(solid)))
+    assert published.occupied()[r[0], c[0]]

@@ -1,8 +1,11 @@
 """Scan matching against one particle's map, and the improved proposal (Grisetti et al. 2007).
 
 The map around the scan is turned into a likelihood field: the distance from every cell to the
-nearest occupied cell (a Euclidean distance transform), interpolated bilinearly, clipped at the
-search kernel's radius ``(kernelSize + 0.5) * delta``. For beam endpoints at distances d:
+nearest cell the matcher counts as an obstacle (a Euclidean distance transform), interpolated
+bilinearly, clipped at the search kernel's radius ``(kernelSize + 0.5) * delta``. Obstacles for
+matching are cells hit at least matchMinimumHits times with hits/visits above matchThreshold: a
+wall's whole noisy band of cells, not the thinner published map (occ_thresh), whose band thins
+unevenly where beams graze the wall or end a little long. For beam endpoints at distances d:
 
 * score (gmapping's): sum of exp(-d^2 / sigma) over endpoints with d inside the kernel;
 * log-likelihood: sum of -min(d, kernel)^2 / lsigma, the objective the hill climber maximises
@@ -28,10 +31,10 @@ _MAX_CLIMB_STEPS = 80  # bound on hill-climbing evaluations per particle
 class LikelihoodField:
     _PAD = 2  # cells of clip distance around the window, so lookups need no bounds test
 
-    def __init__(self, window, resolution, occ_thresh, kernel_size):
+    def __init__(self, window, resolution, occ_thresh, kernel_size, min_hits=1):
         self.resolution = resolution
         self.radius = (kernel_size + 0.5) * resolution
-        occupied = window.occupied(occ_thresh)
+        occupied = window.occupied(occ_thresh) & (window.hits >= min_hits)
         self.has_obstacles = bool(occupied.any())
         pad = self._PAD
         dist = np.full((window.shape[0] + 2 * pad, window.shape[1] + 2 * pad), self.radius)
@@ -92,7 +95,7 @@ class Matcher:
         world = transform_points(pose, points)
         radius = (self.p.kernelSize + 0.5) * self.p.delta
         window = tilemap.window_around(world[:, 0], world[:, 1], margin + radius + self.p.delta)
-        return LikelihoodField(window, self.p.delta, self.p.occ_thresh, self.p.kernelSize)
+        return LikelihoodField(window, self.p.delta, self.p.matchThreshold, self.p.kernelSize, self.p.matchMinimumHits)
 
     def distances(self, field, poses, points):
         """(K, M) clipped distances of the M ``points`` (base frame) at each of the K ``poses``."""

@@ -47,6 +47,8 @@ SPEC = {
     "xmax": _p(100.0, "m", None, None, "as xmin"),
     "ymax": _p(100.0, "m", None, None, "as xmin"),
     "occ_thresh": _p(0.25, "", 0.0, 1.0, "published cell is occupied when hits/visits exceeds this"),
+    "matchThreshold": _p(0.0, "", 0.0, 1.0, "scan matcher: a cell is an obstacle to match against when hits/visits exceeds this (and it was hit matchMinimumHits times). Below occ_thresh on purpose: beams that end a little long or graze a wall count visits in its band of cells, unevenly along it, and matching against the thinned band bends the map (a straight fence seen by the 3sd scanner drifted 0.35 deg per scan at 0.25)"),
+    "matchMinimumHits": _p(2, "", 1, None, "scan matcher: a cell is an obstacle to match against only after this many hits, so a single stray echo or one scan mapped at a wrong pose does not attract later scans"),
     "minimumMatchedBeams": _p(10, "", 0, None, "fewer endpoints near mapped obstacles than this: the scan is not matched, the particle follows odometry (open lawn)"),
     "seed": _p(0, "", 0, None, "random seed of the filter (reproducible runs)"),
 }
@@ -84,6 +86,8 @@ class SlamParams:
     xmax: float = 100.0
     ymax: float = 100.0
     occ_thresh: float = 0.25
+    matchThreshold: float = 0.0
+    matchMinimumHits: int = 2
     minimumMatchedBeams: int = 10
     seed: int = 0
 
