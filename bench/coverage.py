@@ -4,8 +4,10 @@
 For each seed, the rosshaun_sim Simulation of ``garden_default`` (robot physics with its wheel
 slip and radius errors) is driven along automow_planning's plan by this bench's path follower
 (an idealised local planner: heading, lateral error and curvature feedback, braking only where
-the plan turns sharply and turning in place there), with ground-truth localization (the
-simulator's true pose). The blade is switched by automow_planning's BladeInterlock at
+the plan turns sharply and turning in place there, from the robot's start to the first waypoint
+first; within move_base's configured limits: rosshaun_navigation's LocalPlannerParams
+max_vel_x, max_vel_theta, acc_lim_x, acc_lim_theta, braking for arcs ahead within acc_lim_x),
+with ground-truth localization (the simulator's true pose). The blade is switched by automow_planning's BladeInterlock at
 cutter_control's rate, from the true pose and velocity; each decision reaches the relay
 RELAY_LATENCY later. Coverage is read from the simulator's grass raster (its own ground truth
 of where the disc passed while on), counted over the cells of the cuttable area (the cut area
