@@ -292,6 +292,20 @@ class _BaseCheck:
         line = LineString([a, b])
         return self._safety.contains(line) and self._clear(line)
 
+    def sweep_ok(self, a, b, footprint: Footprint):
+        """base_link from ``a`` to ``b`` facing along the way, in the safety zone, with the
+        outline the body sweeps ``distance`` off every obstacle (a smooth drive, no turn in
+        place: the body's corners do not swing round)."""
+        if not self._safety.contains(LineString([a, b])):
+            return False
+        length = math.hypot(b[0] - a[0], b[1] - a[1])
+        if self._obstacles.is_empty or length < 1e-9:
+            return self._safety.contains(Point(a))
+        c, s = (b[0] - a[0]) / length, (b[1] - a[1]) / length
+        corners = [(-footprint.rear, -footprint.half_width), (length + footprint.front, -footprint.half_width),
+                   (length + footprint.front, footprint.half_width), (-footprint.rear, footprint.half_width)]
+        return self._clear(Polygon([(a[0] + c * u - s * w, a[1] + s * u + c * w) for u, w in corners]))
+
 
 def island_laps(obstacles, domain, safety, cutter: Cutter, footprint: Footprint, spacing, body_clearance,
                 step=0.04):
@@ -872,22 +886,21 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     cells = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs if t1 - t0 > 2 * end_trim + EDGE_EPS])
                        for v, segs in lanes(lane_area, angle, spacing)])
     n_lanes = sum(len(c) for c in cells)
-    base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(),
-                            footprint.turn_radius + params.body_clearance)
+    base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(), params.body_clearance)
     step = _line_step(cells)
 
     def u_turn(end, before_end, nxt):
         """Join the lane ending at ``end`` (lane frame; ``before_end`` its start) to the lane
         starting at ``nxt`` on a neighbouring line, heading back, by a U-turn driven without
-        stopping, if base_link stays in the safety zone with the turning body clear of every
-        obstacle. Appends it to the path; False if it does not fit."""
+        stopping, if base_link stays in the safety zone with the outline the body sweeps
+        ``body_clearance`` off every obstacle. Appends it to the path; False if it does not fit."""
         heading_sign = 1.0 if end[0] > before_end[0] else -1.0
         if abs(abs(nxt[1] - end[1]) - step) > 0.25 * step:
             return False
         turn = _u_turn(end, nxt, heading_sign, cutter)
         bases = [tuple(p) for p in _rotate([t[2] for t in turn], angle)]
         start_base = tuple(_rotate([turn_start_base(end, heading_sign, cutter)], angle)[0])
-        if not all(base_check.line_ok(p, q) for p, q in zip([start_base] + bases[:-1], bases)):
+        if not all(base_check.sweep_ok(p, q, footprint) for p, q in zip([start_base] + bases[:-1], bases)):
             return False
         discs = [tuple(p) for p in _rotate([t[0] for t in turn], angle)]
         discs[-1] = tuple(_rotate([nxt], angle)[0])

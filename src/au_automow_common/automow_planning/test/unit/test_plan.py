@@ -8,7 +8,7 @@ from shapely.geometry import LineString, Point, Polygon
 
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_maps.geometry import grow, shrink
-from automow_planning.plan import (CORNER_SPLIT, Cutter, Footprint, PlanError, PlannerParams, TransitRouter,
+from automow_planning.plan import (CORNER_SPLIT, Cutter, _BaseCheck, Footprint, PlanError, PlannerParams, TransitRouter,
                                    _nearest_ring_start, body_conflicts, choose_angle, cuttable_area, decompose, lanes,
                                    obstacles_from_map, plan_mow, swaths)
 from rosshaun_description.dimensions import load_dimensions
@@ -252,3 +252,52 @@ def test_the_lap_runs_parallel_to_a_long_edge_up_to_an_arc():
     on_edge = [w for w in laps if abs(w.y - edge_y) < 0.01 and 4.05 < w.x < 8.0]
     assert on_edge
     assert all(abs(math.sin(w.yaw)) < 1e-3 and w.y == pytest.approx(edge_y, abs=5e-4) for w in on_edge)
+
+
+def test_a_cell_starting_on_the_neighbouring_line_is_joined_by_a_u_turn():
+    """Below a flower bed the lanes form one cell, beside it two more: where the next cell
+    starts on the line next to the last lane's end, heading back, the robot U-turns into it
+    without stopping (no transit with two turns in place)."""
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (10, 0), (10, 6), (0, 6)]], no_go=[[(4, 3), (6, 3), (6, 5), (4, 5)]]),
+                          ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0))
+    assert plan.n_cells >= 3
+    wps = plan.waypoints
+
+    def heading(a, b):
+        return math.atan2(b.y - a.y, b.x - a.x)
+
+    smooth_joins = 0
+    i = 0
+    while i < len(wps) - 1:
+        if wps[i].kind == "lane" and wps[i + 1].kind == "turn":
+            j = i + 1
+            while j < len(wps) and wps[j].kind == "turn":
+                j += 1
+            if j < len(wps) and wps[j].kind == "lane":
+                turns = [abs(math.atan2(math.sin(heading(wps[k], wps[k + 1]) - heading(wps[k - 1], wps[k])),
+                                        math.cos(heading(wps[k], wps[k + 1]) - heading(wps[k - 1], wps[k]))))
+                         for k in range(i, j) if (wps[k].x, wps[k].y) != (wps[k + 1].x, wps[k + 1].y)]
+                smooth_joins += all(t <= CORNER_SPLIT for t in turns)
+            i = j
+        else:
+            i += 1
+    # more smooth joins than there are lane pairs inside the cells: some join two cells
+    assert smooth_joins > plan.n_lanes - plan.n_cells
+
+
+def test_a_smooth_drive_needs_only_the_swept_outline_clear():
+    """A U-turn is driven without turning in place: the body's outline swept along it must keep
+    the clearance, not the whole turning circle (which would forbid U-turns near trees)."""
+    safety = Polygon([(0, 0), (10, 0), (10, 10), (0, 10)])
+    side = FOOTPRINT.half_width + 0.05
+    tree = Point(5.0, 5.0 + side + 0.02).buffer(0.1)
+    check = _BaseCheck(safety, tree, 0.05)
+    # driving east, the tree 2 cm beyond the side clearance: fine
+    assert check.sweep_ok((3.0, 5.0 - 0.1), (7.0, 5.0 - 0.1), FOOTPRINT)
+    # closer than the clearance: no
+    assert not check.sweep_ok((3.0, 5.0 + 0.05), (7.0, 5.0 + 0.05), FOOTPRINT)
+    # the bumper ahead reaching the tree: no
+    assert not check.sweep_ok((3.0, 5.0 + side + 0.02), (4.9 - FOOTPRINT.front, 5.0 + side + 0.02), FOOTPRINT)
+    # base_link outside the safety zone: no
+    assert not check.sweep_ok((9.0, 1.0), (10.5, 1.0), FOOTPRINT)
