@@ -678,6 +678,35 @@ class TransitRouter:
         return out
 
 
+class _FallbackRouter:
+    """Routes in the mowing domain, else in the looser ``transit_domain`` (built on first need).
+
+    The mowing domain keeps the turning circle off every obstacle, so a passage between an
+    island and the lawn's edge that the robot drives through straight can split it in two; the
+    lawn beyond would otherwise be unreachable and its cells dropped from the plan."""
+
+    def __init__(self, strict, make_loose):
+        self._strict, self._make_loose, self._loose = strict, make_loose, None
+
+    def route(self, a, b):
+        found = self._strict.route(a, b)
+        if found is not None:
+            return found
+        if self._loose is None:
+            self._loose = self._make_loose()
+        return self._loose.route(a, b)
+
+
+def transit_domain(safety, cutter: Cutter, obstacles, footprint: Footprint, body_clearance):
+    """Where the disc centre may go on a transit: base_link (within a cutter offset of the disc)
+    in the safety zone and the body's half width plus ``body_clearance`` off every obstacle,
+    as when driving past it; move_base turns in place only where its costmap allows."""
+    domain = shrink(safety, cutter.offset + EDGE_EPS)
+    if obstacles is not None and not obstacles.is_empty:
+        domain = domain.difference(grow(obstacles, footprint.half_width + body_clearance + cutter.offset + EDGE_EPS))
+    return union([domain])
+
+
 # --- putting it together ---------------------------------------------------------------------
 
 def _split_corners(points, kinds, threshold, fixed_yaw):
@@ -833,7 +862,10 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         footprint = Footprint.from_dimensions(load_dimensions())
     domain = mow_domain(zones_safety, zones_cut, cutter, obstacles, footprint.turn_radius + params.body_clearance,
                         params.tracking_margin)
-    router = TransitRouter(domain, params.transit_resolution)
+    router = _FallbackRouter(TransitRouter(domain, params.transit_resolution),
+                             lambda: TransitRouter(transit_domain(zones_safety, cutter, obstacles, footprint,
+                                                                  params.body_clearance),
+                                                   params.transit_resolution))
     rings, lapped = perimeter_laps(domain, spacing, params.perimeter_laps, params.simplify_tolerance)
     # Lanes lie a spacing inside the last lap and end half a spacing plus the disc's lead short
     # of it, so that base_link's U-turns between them stay inside it (the disc swings out

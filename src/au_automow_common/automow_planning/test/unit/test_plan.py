@@ -301,3 +301,19 @@ def test_a_smooth_drive_needs_only_the_swept_outline_clear():
     assert not check.sweep_ok((3.0, 5.0 + side + 0.02), (4.9 - FOOTPRINT.front, 5.0 + side + 0.02), FOOTPRINT)
     # base_link outside the safety zone: no
     assert not check.sweep_ok((9.0, 1.0), (10.5, 1.0), FOOTPRINT)
+
+
+def test_lawn_beyond_a_passage_narrower_than_the_turning_circle_is_still_mown():
+    # A hedge from the top edge leaves a 1.1 m passage at the bottom: too narrow to turn in
+    # place in (the mowing domain splits in two there), wide enough to drive through.
+    zones = compute_zones(Perimeter(lawns=[[(0.0, 0.0), (8.0, 0.0), (8.0, 4.0), (0.0, 4.0)]], no_go=[]), ZoneParams())
+    grid = OccupancyMap.empty(width=200, height=120, resolution=0.05, origin=(-1.0, -1.0, 0.0), value=FREE)
+    c0, r0 = grid.world_to_cell(3.8, 1.1)
+    c1, r1 = grid.world_to_cell(4.2, 5.0)
+    grid.data[r0:r1, c0:c1] = OCCUPIED
+    obstacles = obstacles_from_map(grid)
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), obstacles=obstacles, start=(1.0, 1.0))
+    swept = LineString(plan.disc_path).buffer(CUTTER.radius)
+    for half in (Polygon([(0, 0), (3.8, 0), (3.8, 4), (0, 4)]), Polygon([(4.2, 0), (8, 0), (8, 4), (4.2, 4)])):
+        part = zones.cut_area.intersection(half)
+        assert swept.intersection(part).area > 0.85 * part.area
