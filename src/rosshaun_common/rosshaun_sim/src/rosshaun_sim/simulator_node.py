@@ -38,6 +38,7 @@ def build_simulation(params: SimulatorParams) -> Simulation:
 class SimulatorNode:
     def __init__(self, params: SimulatorParams):
         from .devices import start_device
+        from .devices.mega import LINK_TIMEOUT_MS
 
         self.params = params
         self.sim = build_simulation(params)
@@ -52,6 +53,11 @@ class SimulatorNode:
         for name, options in params.devices.items():
             options = dict(options)
             link = options.pop("link", os.path.join(params.device_dir, name))
+            if name == "mega" and params.real_time_factor > 1.0:
+                # The host's heartbeat crosses a real pty and real processes whose stalls last
+                # wall time; counted in sim time the firmware's 0.45 s watchdog would trip on a
+                # 0.11 s stall of a loaded machine at real-time factor 4. Keep it 0.45 s of wall time.
+                options.setdefault("link_timeout_ms", int(LINK_TIMEOUT_MS * params.real_time_factor))
             device = start_device(name, self.sim, link=link, **options)
             self.devices.append(device)
             rospy.set_param(f"~device_paths/{name}", device.port.path)

@@ -43,9 +43,9 @@ SRF_ORDER = ("left_front", "left_middle_front", "right_middle_front", "right_fro
 class EmulatedMega(SerialDevice):
     baudrate = 57600  # rosserial_arduino's default, as serial_node's ~baud
 
-    def __init__(self, sim, **options):
+    def __init__(self, sim, link_timeout_ms: int = LINK_TIMEOUT_MS, **options):
         super().__init__(sim, **options)
-        self.controller = MegaController(LINK_TIMEOUT_MS)
+        self.controller = MegaController(int(link_timeout_ms))
         self.e_switch = False      # the hardware e-switch (True = pressed)
         self.button_start = False
         self.button_reset = False
