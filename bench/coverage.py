@@ -46,7 +46,7 @@ import numpy as np
 from shapely.geometry import Point
 from shapely.prepared import prep
 
-from automow_maps.geometry import contains_points, union
+from automow_maps.geometry import contains_points
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_planning.blade import BladeInterlock, BladeParams, disc_centre
 from automow_planning.plan import Cutter, Footprint, PlannerParams, cuttable_area, obstacles_from_map, plan_mow

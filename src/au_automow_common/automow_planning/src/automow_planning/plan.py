@@ -704,11 +704,6 @@ def _split_corners(points, kinds, threshold, fixed_yaw):
     return out_pts, out_kinds
 
 
-def _base_at(disc, heading, cutter: Cutter):
-    c, s = math.cos(heading), math.sin(heading)
-    return disc[0] - (c * cutter.x - s * cutter.y), disc[1] - (s * cutter.x + c * cutter.y)
-
-
 def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
     """base_link waypoints for the disc path ``points``: at each point the robot faces along one
     of its two segments - a lane if either is one, else their bisector; at a repeated point (a
