@@ -678,6 +678,10 @@ class TransitRouter:
         return out
 
 
+RETRACE_STEP = 5      # path vertices between the points a dead end's way back tries a transit from
+RETRACE_NUDGE = 1e-6  # [m] the way back's vertices lie this far off the way out's (see plan_mow)
+
+
 class _FallbackRouter:
     """Routes in the mowing domain, else in the looser ``transit_domain`` (built on first need).
 
@@ -881,9 +885,20 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             kinds.append(kind_if_far)
             return True
         route = router.route(path[-1], p)
+        back = []
         if route is None:
-            return False
-        for q in route[1:]:
+            # A dead end (a strip reached through a passage only the laps or U-turns fit): drive
+            # back along the path so far to the latest point a transit leaves from.
+            for k in range(len(path) - 2, -1, -RETRACE_STEP):
+                route = router.route(path[k], p)
+                if route is not None:
+                    # the way back's vertices are new points a micrometre off the way out's:
+                    # fixed_yaw (keyed by point) holds the way out's headings for those
+                    back = [(x + RETRACE_NUDGE, y) for x, y in path[k:-1][::-1]]
+                    break
+            else:
+                return False
+        for q in back + route[1:]:
             path.append(tuple(q))
             kinds.append(kind_if_far)
         return True

@@ -317,3 +317,20 @@ def test_lawn_beyond_a_passage_narrower_than_the_turning_circle_is_still_mown():
     for half in (Polygon([(0, 0), (3.8, 0), (3.8, 4), (0, 4)]), Polygon([(4.2, 0), (8, 0), (8, 4), (4.2, 4)])):
         part = zones.cut_area.intersection(half)
         assert swept.intersection(part).area > 0.85 * part.area
+
+
+def test_a_dead_end_strip_does_not_strand_the_rest_of_the_lawn():
+    # The map and perimeter a demo's mapping drive saved in garden_default: the strip past the
+    # cherry tree is entered by U-turns but no transit leaves it (the passage is narrower than
+    # the body's half width plus clearance in the SLAM map); the plan drives back along its
+    # own path instead of dropping every cell not yet mown (it covered 34 % of the cut area).
+    import os
+    from automow_maps.zones import load_perimeter
+    from rosshaun_navigation.occupancy import load_map
+    data = os.path.join(os.path.dirname(__file__), "..", "data")
+    zones = compute_zones(load_perimeter(os.path.join(data, "demo_garden_perimeter.yaml")), ZoneParams())
+    obstacles = obstacles_from_map(load_map(os.path.join(data, "demo_garden.yaml")))
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(overlap=0.03), obstacles=obstacles,
+                    start=(CUTTER.x, 0.0))
+    swept = LineString(plan.disc_path).buffer(CUTTER.radius)
+    assert swept.intersection(zones.cut_area).area > 0.9 * zones.cut_area.area
