@@ -1,7 +1,10 @@
 """The main job's bookkeeping without ROS: what ``./rosshaun demo`` measures and reports.
 
 The demo maps a simulated garden, mows it, and judges the result against the simulator's ground
-truth. The robot's map frame starts where SLAM started: the world's start pose. ``WorldFrame``
+truth. The robot's map frame starts where SLAM started (the world's start pose), but the map it
+builds may end up rigidly shifted or turned against that start, and amcl later localizes against
+the map's content, not its origin. ``WorldFrame`` places the map frame in the world by the
+mapping run's corrected SLAM trajectory against the true poses (``WorldFrame.aligning``), and
 moves map-frame geometry (the recorded perimeter, the cut area, amcl's poses) into the world so
 it can be compared with the ground truth.
 
@@ -25,6 +28,7 @@ from automow_planning.blade import disc_centre
 from automow_planning.coverage import CoverageGrid
 from automow_planning.plan import Cutter
 from rosshaun_navigation.occupancy import atomic_write
+from rosshaun_navigation.slam.evaluation import align_rigid
 
 Pose = Tuple[float, float, float]
 
@@ -35,11 +39,24 @@ REPORT_KEYS = ("world", "coverage_fraction", "robot_coverage_fraction", "mow_tim
 
 @dataclass(frozen=True)
 class WorldFrame:
-    """The map frame's pose in the world (the start pose SLAM began at)."""
+    """The map frame's pose in the world."""
 
     x: float
     y: float
     yaw: float
+
+    @classmethod
+    def aligning(cls, map_positions, world_positions) -> "WorldFrame":
+        """The rigid transform that best lays map-frame positions onto the true world positions at
+        the same moments (least squares, no scale): where the map really lies in the world."""
+        if len(map_positions) < 3 or len(map_positions) != len(world_positions):
+            raise ValueError("aligning the map frame needs at least 3 corresponding positions")
+        rotation, translation = align_rigid(map_positions, world_positions)
+        return cls(float(translation[0]), float(translation[1]), math.atan2(rotation[1, 0], rotation[0, 0]))
+
+    def offset_from(self, other: "WorldFrame") -> Tuple[float, float]:
+        """(distance [m], |yaw difference| [rad]) between two placements of the map frame."""
+        return math.hypot(self.x - other.x, self.y - other.y), abs(_wrap(self.yaw - other.yaw))
 
     def pose_to_world(self, pose: Pose) -> Pose:
         c, s = math.cos(self.yaw), math.sin(self.yaw)

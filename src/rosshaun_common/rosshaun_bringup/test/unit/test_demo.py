@@ -17,6 +17,18 @@ def test_world_frame_moves_poses_and_shapes_by_the_start_pose():
     assert square.bounds == pytest.approx((0.0, 2.0, 1.0, 3.0))
 
 
+def test_world_frame_aligning_recovers_a_shifted_and_turned_map_frame():
+    placed = WorldFrame(3.0, -1.0, 0.2)
+    map_positions = [(0.0, 0.0, 0.0), (4.0, 0.0, 0.0), (4.0, 3.0, 1.5), (1.0, 5.0, 3.0)]
+    world_positions = [placed.pose_to_world(p) for p in map_positions]
+    frame = WorldFrame.aligning(map_positions, world_positions)
+    assert (frame.x, frame.y, frame.yaw) == pytest.approx((3.0, -1.0, 0.2))
+    distance, turn = frame.offset_from(WorldFrame(3.0, 0.0, 0.3))
+    assert distance == pytest.approx(1.0) and turn == pytest.approx(0.1)
+    with pytest.raises(ValueError, match="at least 3"):
+        WorldFrame.aligning(map_positions[:2], world_positions[:2])
+
+
 def test_pose_log_interpolates_and_ignores_repeated_stamps():
     log = PoseLog()
     log.add(0.0, (0.0, 0.0, 0.0))
