@@ -188,3 +188,39 @@ def test_cancel_stops_and_idles():
     world.nav.cancel()
     result = world.nav.step(world.now, tuple(world.pose), tuple(world.pose), world.velocity)
     assert result.status == GoalStatus.IDLE and (result.v, result.w) == (0.0, 0.0)
+
+
+def _backing_up(costmap, pose, back_off):
+    """Steps a BackOff on an ideal drive until it is done; (distance backed, its note)."""
+    pose = np.array(pose, float)
+    back_off.start(0.0, tuple(pose))
+    start = pose.copy()
+    for i in range(200):
+        step = back_off.step(i * DT, tuple(pose))
+        if step.done:
+            return float(np.hypot(*(pose[:2] - start[:2]))), step.note
+        pose += [step.v * math.cos(pose[2]) * DT, step.v * math.sin(pose[2]) * DT, 0.0]
+    raise AssertionError("the back-off never finished")
+
+
+def test_back_off_leaves_an_obstacle_under_the_bumper_and_stops_at_one_behind():
+    from rosshaun_navigation.move_base.recovery import BackOff
+
+    fp = Footprint.from_polygon(footprint_from_dimensions(), 0.01)
+    grid = OccupancyMap(_open(120, 120), 0.05, (0.0, 0.0, 0.0))
+    costmap = Costmap(CostmapParams(), fp, grid)
+    pose = (3.0, 3.0, math.pi / 2)
+    front = 3.0 + max(x for x, _ in fp.polygon)       # a trunk the bumper is pressed against, marked
+    # a few cm inside the footprint (the bumper bar's mark, a scan with the pose a little off)
+    ring = np.linspace(0.0, 2.0 * math.pi, 24)
+    costmap.mark_points(3.0 + 0.12 * np.cos(ring), front - 0.02 + 0.12 * np.sin(ring))
+    costmap.update()
+    assert costmap.footprint_collides([pose]).all()
+    backed, note = _backing_up(costmap, pose, BackOff("back_off", costmap, 0.25, 0.08))
+    assert backed == pytest.approx(0.25, abs=0.01) and "blocked" not in note
+
+    rear = 3.0 + min(x for x, _ in fp.polygon)        # and a wall 0.15 m behind the rear
+    costmap.mark_points(np.linspace(2.0, 4.0, 41), np.full(41, rear - 0.15))
+    costmap.update()
+    backed, note = _backing_up(costmap, pose, BackOff("back_off", costmap, 0.25, 0.08))
+    assert backed < 0.15 and "the way back was blocked" in note

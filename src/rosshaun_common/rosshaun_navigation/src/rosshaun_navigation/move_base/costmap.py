@@ -421,6 +421,21 @@ class Costmap:
             result[near] = self._footprint_hits(poses[near])
         return result
 
+    def reversing_collides(self, pose, distance: float) -> bool:
+        """Whether backing straight up ``distance`` metres from ``pose`` (x, y, yaw) sweeps the
+        footprint over a lethal cell. Only the strip behind the footprint's rear counts: what the
+        footprint covers now (the tree the bumper is pressed against, its inflation) is what the
+        robot backs away from, not something in its way."""
+        pts = np.asarray(self.footprint.polygon)
+        rear = pts[:, 0].min()
+        lo, hi = pts[:, 1].min(), pts[:, 1].max()
+        step = self.resolution * 0.7
+        gx, gy = np.meshgrid(np.arange(rear - distance, rear, step), np.append(np.arange(lo, hi, step), hi))
+        x, y, yaw = pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        xs, ys = x + c * gx.ravel() - s * gy.ravel(), y + s * gx.ravel() + c * gy.ravel()
+        return bool((self.cost_at(xs, ys) == LETHAL).any())
+
     def _footprint_hits(self, poses):
         pts = self._footprint_points
         c, s = np.cos(poses[:, 2])[:, None], np.sin(poses[:, 2])[:, None]

@@ -119,8 +119,6 @@ class BackOff:
         moved = math.hypot(pose[0] - self._start[0], pose[1] - self._start[1])
         if moved >= self.distance:
             return RecoveryStep(done=True, note=f"backed off {moved:.2f} m")
-        behind = np.array([[pose[0] - d * math.cos(pose[2]), pose[1] - d * math.sin(pose[2]), pose[2]]
-                           for d in (0.05, 0.1)])
-        if self.costmap.footprint_collides(behind).any():
+        if self.costmap.reversing_collides(pose, 0.1):
             return RecoveryStep(done=True, note=f"backed off {moved:.2f} m, then the way back was blocked")
         return RecoveryStep(v=-self.speed)
