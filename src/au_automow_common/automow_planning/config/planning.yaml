@@ -1,14 +1,22 @@
 # automow_planning's node parameters that override code defaults (README tables; defaults in
 # automow_planning.plan.PlannerParams and automow_planning.blade.BladeParams).
 path_planner:
-  overlap: 0.03               # lane spacing = cutter diameter - overlap [m]
+  # lane spacing = cutter diameter - overlap [m]. 0.10 for the full stack: amcl in a SLAM map of
+  # the lawn is 0.2-0.3 m off the truth, and with 0.03 (enough with ground-truth poses) the true
+  # path left uncut stripes between the lanes (demo: 53.5 % -> 66.9 % of the cut area, plan
+  # 207 -> 284 m, with max_position_variance 0.04 -> 0.09 and move_base's back-off fix).
+  overlap: 0.10
   perimeter_laps: 1
   body_clearance: 0.05        # robot outline to an occupied map cell [m]
   goal_timeout: 30.0          # [s] plus goal_timeout_per_metre of the distance
   goal_timeout_per_metre: 10.0
   retries: 1
 cutter_control:
-  max_position_variance: 0.04 # [m^2]
+  # [m^2]; 0.04 (0.2 m std) switched the blade off for 16 % of the demo's mow in the open lawn,
+  # where amcl's cloud is wide (its true error was 0.23-0.31 m RMSE throughout). The cut area lies
+  # cut_offset inside the recorded boundary, which the operator drives about 1 m inside the
+  # lawn's real edge.
+  max_position_variance: 0.09
   rate: 20.0                  # [Hz]: state_mux drops the input after 1.5 s
 cutting_coverage:
   resolution: 0.05            # [m]
