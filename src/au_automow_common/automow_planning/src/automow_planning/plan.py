@@ -14,8 +14,8 @@ Pipeline (Fields2Cover's stages, each a function):
 4. ``decompose``: lanes grouped into cells (boustrophedon decomposition): consecutive lines whose
    lanes overlap one-to-one form a cell that is mown in one zigzag.
 5. ``choose_angle`` picks the lane direction with the least turns and length; ``order_cells``
-   visits the cells nearest-first and ``TransitRouter`` joins them by shortest paths inside the
-   domain.
+   picks the cells' order and variants with the least joining (U-turns, transits, dead ends
+   last) and ``TransitRouter`` joins them by shortest paths inside the domain.
 
 Every point of the domain ends up within one disc radius of the path (the proof is short: a
 point is either within half a spacing of a lane, or the perpendicular to the nearest line leaves
@@ -23,12 +23,13 @@ the lane region, so it is within half a spacing of the last lap), hence the swat
 ``reachable_area`` = the domain grown by the disc radius.
 """
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import List, Tuple
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
+from scipy.spatial import cKDTree
 from shapely.geometry import LineString, Point, Polygon
 from shapely.ops import nearest_points
 from shapely.prepared import prep
@@ -161,6 +162,14 @@ class Plan:
     n_lanes: int
     islands: int = 0                       # rings driven around obstacle islands
     islands_skipped: int = 0               # islands whose hugging ring does not fit
+    skipped_cells: List[Tuple[int, float]] = field(default_factory=list)  # (cell, lane area [m^2]) no way reached
+    skipped_laps: int = 0                  # lap rings no way reached
+    ways_back: List[float] = field(default_factory=list)  # [m] each way back out of a dead end
+
+    @property
+    def skipped_area(self) -> float:
+        """[m^2] what the lanes of the skipped cells (or their unreached rest) would have mown."""
+        return float(sum(area for _, area in self.skipped_cells))
 
     @property
     def length(self) -> float:
@@ -610,6 +619,7 @@ class TransitRouter:
         self._free = contains_points(safe, gx, gy) if not safe.is_empty else np.zeros(gx.shape, bool)
         self._xy = np.stack([gx.ravel(), gy.ravel()], axis=1)
         self._graph = self._build_graph()
+        self._tree = None
 
     def _build_graph(self):
         free = self._free
@@ -649,6 +659,69 @@ class TransitRouter:
                 return int(i)
         return None
 
+    def _nodes_near(self, points):
+        """The free grid node nearest each point, if in line of sight (else -1), and the
+        distance to it: for estimates (``_nearest_node`` looks further)."""
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        free_idx = np.flatnonzero(self._free.ravel())
+        if free_idx.size == 0 or len(pts) == 0:
+            return np.full(len(pts), -1), np.full(len(pts), np.inf)
+        if self._tree is None:
+            self._tree = cKDTree(self._xy[free_idx])
+        k = min(4, free_idx.size)
+        gaps, near = self._tree.query(pts, k=k)
+        gaps, near = gaps.reshape(len(pts), k), near.reshape(len(pts), k)
+        nodes, gap = np.full(len(pts), -1), np.full(len(pts), np.inf)
+        for i, p in enumerate(pts):
+            for g, j in zip(gaps[i], near[i]):
+                if self.visible(tuple(p), tuple(self._xy[free_idx[j]])):
+                    nodes[i], gap[i] = free_idx[j], g
+                    break
+        return nodes, gap
+
+    def costs(self, sources, targets):
+        """Estimated transit lengths from each of ``sources`` to each of ``targets`` (a matrix;
+        inf where no way is found): the straight line where it stays inside the domain, else
+        the grid's shortest path plus the hops on and off it. One Dijkstra from all sources."""
+        sources = [tuple(map(float, p)) for p in sources]
+        targets = [tuple(map(float, p)) for p in targets]
+        out = np.full((len(sources), len(targets)), np.inf)
+        if not sources or not targets:
+            return out
+        ns, gs = self._nodes_near(sources)
+        nt, gt = self._nodes_near(targets)
+        ok = ns >= 0
+        if ok.any() and (nt >= 0).any():
+            dist = dijkstra(self._graph, indices=ns[ok])
+            grid = np.full((len(sources), len(targets)), np.inf)
+            grid[ok] = dist[:, np.maximum(nt, 0)] + gs[ok][:, None] + gt[None, :]
+            grid[:, nt < 0] = np.inf
+            out = grid
+        for i, a in enumerate(sources):
+            for j, b in enumerate(targets):
+                if self.visible(a, b):
+                    out[i, j] = math.hypot(b[0] - a[0], b[1] - a[1])
+        return out
+
+    def distances_to(self, p, points):
+        """Estimated transit length from each of ``points`` to ``p`` (inf if none), from one
+        Dijkstra search out of ``p``."""
+        p = tuple(map(float, p))
+        (n_p,), (g_p,) = self._nodes_near([p])
+        nodes, gaps = self._nodes_near(points)
+        if n_p < 0:
+            nodes[:] = -1
+            n_p = 0
+        dist = dijkstra(self._graph, indices=int(n_p))
+        est = dist[np.maximum(nodes, 0)] + gaps + g_p
+        est[nodes < 0] = np.inf
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        straight = np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1])
+        for i in np.flatnonzero(straight < est):
+            if self.visible(tuple(pts[i]), tuple(p)):
+                est[i] = straight[i]
+        return est
+
     def route(self, a, b):
         """Points from ``a`` to ``b`` inside the domain (both ends included), or None."""
         a, b = tuple(map(float, a)), tuple(map(float, b))
@@ -678,8 +751,8 @@ class TransitRouter:
         return out
 
 
-RETRACE_STEP = 5      # path vertices between the points a dead end's way back tries a transit from
-RETRACE_NUDGE = 1e-6  # [m] the way back's vertices lie this far off the way out's (see plan_mow)
+DEAD_END_COST = 1e4   # [m] what order_cells counts for a join no transit makes
+WAY_BACK_TRIES = 8   # earlier path vertices (best estimate first) a dead end's way back tries
 
 
 class _FallbackRouter:
@@ -692,13 +765,31 @@ class _FallbackRouter:
     def __init__(self, strict, make_loose):
         self._strict, self._make_loose, self._loose = strict, make_loose, None
 
+    def _loose_router(self):
+        if self._loose is None:
+            self._loose = self._make_loose()
+        return self._loose
+
     def route(self, a, b):
         found = self._strict.route(a, b)
         if found is not None:
             return found
-        if self._loose is None:
-            self._loose = self._make_loose()
-        return self._loose.route(a, b)
+        return self._loose_router().route(a, b)
+
+    def costs(self, sources, targets):
+        """``TransitRouter.costs`` in the mowing domain, in the looser one where that finds none."""
+        out = self._strict.costs(sources, targets)
+        rows = np.flatnonzero(~np.isfinite(out).all(axis=1))
+        if rows.size:
+            loose = self._loose_router().costs([sources[i] for i in rows], targets)
+            out[rows] = np.where(np.isfinite(out[rows]), out[rows], loose)
+        return out
+
+    def distances_to(self, p, points):
+        out = self._strict.distances_to(p, points)
+        if not np.isfinite(out).all():
+            out = np.minimum(out, self._loose_router().distances_to(p, points))
+        return out
 
 
 def transit_domain(safety, cutter: Cutter, obstacles, footprint: Footprint, body_clearance):
@@ -719,22 +810,25 @@ def _split_corners(points, kinds, threshold, fixed_yaw):
     out, so the disc is on both segments' lines (not cutting the corner short). At a convex
     corner of the lawn's edge the short hop between the two swings the disc out of the cut area
     (the blade interlock stops it for that moment); base_link stays within one cutter offset of
-    the corner, inside the safety zone. Points in ``fixed_yaw`` (their heading is known) stay as
-    they are."""
+    the corner, inside the safety zone. Vertices in ``fixed_yaw`` (path index -> heading: it is
+    known) stay as they are. Returns the points, their kinds and ``fixed_yaw`` re-indexed."""
     out_pts, out_kinds = points[:1], kinds[:1]
+    out_yaw = {0: fixed_yaw[0]} if 0 in fixed_yaw else {}
     for i in range(1, len(points)):
+        if i in fixed_yaw:
+            out_yaw[len(out_pts)] = fixed_yaw[i]
         out_pts.append(points[i])
         out_kinds.append(kinds[i])
         if i + 1 >= len(points):
             continue
         a, b, c = points[i - 1], points[i], points[i + 1]
-        if b in fixed_yaw or a == b or b == c:
+        if i in fixed_yaw or a == b or b == c:
             continue
         h0, h1 = math.atan2(b[1] - a[1], b[0] - a[0]), math.atan2(c[1] - b[1], c[0] - b[0])
         if abs(math.atan2(math.sin(h1 - h0), math.cos(h1 - h0))) > threshold:
             out_pts.append(points[i])
             out_kinds.append("turn")
-    return out_pts, out_kinds
+    return out_pts, out_kinds, out_yaw
 
 
 def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
@@ -743,7 +837,8 @@ def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
     corner, see ``_split_corners``) the first copy along the way in, the second along the way
     out - and base = disc - R(yaw) * offset, so each lane starts and ends with the disc on its
     line. The domain was shrunk by the offset, so every such base lies in the safety zone.
-    ``fixed_yaw`` (point -> yaw) overrides this for points whose heading is known (rings)."""
+    ``fixed_yaw`` (path index -> yaw) overrides this where the heading is known (rings, U-turns);
+    keyed by index, not point, so a way driven back over the same points faces the other way."""
     fixed_yaw = fixed_yaw or {}
     wps = []
     n = len(points)
@@ -756,8 +851,8 @@ def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
             d = (points[i + 1][0] - x, points[i + 1][1] - y)
             candidates.append((kinds[i + 1] == "lane", math.hypot(*d), d))
         repeated = (i + 1 < n and points[i + 1] == points[i]) or (i > 0 and points[i - 1] == points[i])
-        if (x, y) in fixed_yaw and not repeated:
-            candidates = [(True, 1.0, (math.cos(fixed_yaw[(x, y)]), math.sin(fixed_yaw[(x, y)])))]
+        if i in fixed_yaw and not repeated:
+            candidates = [(True, 1.0, (math.cos(fixed_yaw[i]), math.sin(fixed_yaw[i])))]
         elif i + 1 < n and points[i + 1] == points[i] and i > 0:
             candidates = candidates[:1]                       # corner, way in
         elif i > 0 and points[i - 1] == points[i] and i + 1 < n:
@@ -849,6 +944,108 @@ def turn_start_base(disc, heading_sign, cutter: Cutter):
     return (disc[0] - heading_sign * cutter.x, disc[1] - heading_sign * cutter.y)
 
 
+def relevant_obstacles(obstacles, region, reach):
+    """The part of ``obstacles`` within ``reach`` of ``region``: farther ones cannot touch
+    anything the planner checks, and buffering the speckle of a SLAM map's far walls and
+    hedges costs most of the planning time."""
+    if obstacles is None or obstacles.is_empty:
+        return obstacles
+    return union([obstacles.intersection(grow(region, reach))])
+
+
+def _bridged(lines, area, angle):
+    """Lane lines with the segments on each joined where the straight gap between them lies
+    inside ``area`` (the inside of the last lap): a line passing just beside an island's lap
+    runs on through instead of ending short of it with a turn on either side (which leaves an
+    uncut wedge between the lane's end and the lap's curve)."""
+    inside = prep(shrink(area, EDGE_EPS)) if not area.is_empty else None
+    out = []
+    for v, segs in lines:
+        joined = []
+        for t0, t1 in segs:
+            if joined and inside is not None:
+                gap = _rotate([(joined[-1][1], v), (t0, v)], angle)
+                if inside.contains(LineString(gap)):
+                    joined[-1] = (joined[-1][0], t1)
+                    continue
+            joined.append((t0, t1))
+        out.append((v, joined))
+    return out
+
+
+def order_cells(start_costs, join_costs, variants=4, exact_limit=11):
+    """The order to mow the cells in: [(cell, variant)] that visits every cell once, starting
+    with ``start_costs[s]`` and joining state ``s`` to ``t`` with ``join_costs[s, t]`` (state
+    ``s`` = cell ``s // variants`` driven as variant ``s % variants``), the sum least.
+    Held-Karp over subsets up to ``exact_limit`` cells (vectorised over states), else nearest
+    next. An unreachable join (inf) costs ``DEAD_END_COST``: a cell no transit leaves is mown
+    last, and if several are, as few joins as possible need the way back."""
+    start_costs = np.where(np.isfinite(start_costs), start_costs, DEAD_END_COST)
+    join_costs = np.where(np.isfinite(join_costs), join_costs, DEAD_END_COST)
+    n_states = len(start_costs)
+    n = n_states // variants
+    if n == 0:
+        return []
+    cell_of = np.arange(n_states) // variants
+    np.fill_diagonal(join_costs, np.inf)
+    join_costs[cell_of[:, None] == cell_of[None, :]] = np.inf
+    if n > exact_limit:
+        state = int(np.argmin(start_costs))
+        order, seen = [state], {cell_of[state]}
+        while len(seen) < n:
+            row = np.where(np.isin(cell_of, list(seen)), np.inf, join_costs[state])
+            state = int(np.argmin(row))
+            order.append(state)
+            seen.add(cell_of[state])
+        return [(s // variants, s % variants) for s in order]
+    full = (1 << n) - 1
+    best = np.full((1 << n, n_states), np.inf)
+    parent = np.full((1 << n, n_states), -1, dtype=np.int64)
+    for s in range(n_states):
+        best[1 << cell_of[s], s] = start_costs[s]
+    for mask in range(1, full + 1):
+        row = best[mask]
+        live = np.flatnonzero(np.isfinite(row))
+        if live.size == 0 or mask == full:
+            continue
+        through = row[live, None] + join_costs[live]        # (live, n_states)
+        arg = np.argmin(through, axis=0)
+        value = through[arg, np.arange(n_states)]
+        for cell in range(n):
+            if mask >> cell & 1:
+                continue
+            states = np.arange(cell * variants, (cell + 1) * variants)
+            target = mask | (1 << cell)
+            better = value[states] < best[target, states]
+            best[target, states[better]] = value[states[better]]
+            parent[target, states[better]] = live[arg[states[better]]]
+    state, mask = int(np.argmin(best[full])), full
+    order = []
+    while state >= 0:
+        order.append((state // variants, state % variants))
+        state, mask = int(parent[mask, state]), mask & ~(1 << cell_of[state])
+    return order[::-1]
+
+
+def _way_back(path, p, router):
+    """Out of a dead end: the way back along ``path`` (newest first) to the earlier vertex
+    from which a transit to ``p`` makes the shortest total, and that transit; (None, None) if
+    there is none. One search out of ``p`` estimates every vertex; the best few are routed."""
+    pts = np.asarray(path[:-1], dtype=float)
+    if len(pts) == 0:
+        return None, None
+    steps = np.hypot(*np.diff(np.asarray(path, dtype=float), axis=0).T)
+    back = np.cumsum(steps[::-1])[::-1]              # path length from vertex k to the end
+    total = back + router.distances_to(p, pts)
+    for k in np.argsort(total)[:WAY_BACK_TRIES]:
+        if not np.isfinite(total[k]):
+            break
+        route = router.route(path[k], p)
+        if route is not None:
+            return [tuple(q) for q in path[k:-1][::-1]], route
+    return None, None
+
+
 def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = PlannerParams(),
              obstacles=None, start=None, footprint: Footprint = None):
     """The full plan from the safety zone and cut area (shapely areas), optional obstacle
@@ -859,6 +1056,8 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         raise PlanError(f"~overlap ({params.overlap} m) must be below the cutter diameter ({cutter.diameter} m)")
     if footprint is None:
         footprint = Footprint.from_dimensions(load_dimensions())
+    reach = footprint.turn_radius + params.body_clearance + cutter.offset + 2 * params.transit_resolution + 0.1
+    obstacles = relevant_obstacles(obstacles, union([zones_safety, zones_cut]), reach)
     domain = mow_domain(zones_safety, zones_cut, cutter, obstacles, footprint.turn_radius + params.body_clearance,
                         params.tracking_margin)
     router = _FallbackRouter(TransitRouter(domain, params.transit_resolution),
@@ -876,33 +1075,33 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     angle = choose_angle(lane_area, spacing, params.angle_step_deg, params.turn_cost_m) if not lane_area.is_empty else 0.0
 
     path, kinds = [], []
-    fixed_yaw = {}
+    fixed_yaw = {}   # path index -> the heading the robot has there (rings, U-turns)
+    ways_back = []   # lengths of the ways back out of dead ends
+
+    def append(q, kind, yaw=None):
+        if yaw is not None:
+            fixed_yaw[len(path)] = yaw
+        path.append(tuple(q))
+        kinds.append(kind)
 
     def go_to(p, kind_if_far):
-        """Join the path to point ``p`` by a collision-free transit."""
+        """Join the path to point ``p`` by a collision-free transit; out of a dead end (a strip
+        reached through a passage only the laps or U-turns fit) back along the path so far."""
         if not path:
-            path.append(tuple(p))
-            kinds.append(kind_if_far)
+            append(p, kind_if_far)
             return True
         route = router.route(path[-1], p)
         back = []
         if route is None:
-            # A dead end (a strip reached through a passage only the laps or U-turns fit): drive
-            # back along the path so far to the latest point a transit leaves from.
-            for k in range(len(path) - 2, -1, -RETRACE_STEP):
-                route = router.route(path[k], p)
-                if route is not None:
-                    # the way back's vertices are new points a micrometre off the way out's:
-                    # fixed_yaw (keyed by point) holds the way out's headings for those
-                    back = [(x + RETRACE_NUDGE, y) for x, y in path[k:-1][::-1]]
-                    break
-            else:
+            back, route = _way_back(path, p, router)
+            if route is None:
                 return False
+            ways_back.append(_polyline_length([path[-1]] + back))
         for q in back + route[1:]:
-            path.append(tuple(q))
-            kinds.append(kind_if_far)
+            append(q, kind_if_far)
         return True
 
+    skipped_laps = 0
     here = tuple(start) if start is not None else None
     # Laps first (the lawn's edges and the islands), nearest first; each option a polyline.
     remaining = [("ring", r) for r in rings] + [("island", lap) for lap in islands]
@@ -918,88 +1117,122 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
                                 key=lambda c: math.hypot(c[1][0][0][0] - ref[0], c[1][0][0][1] - ref[1]))
         remaining.remove(item)
         if not go_to(pts[0], "transit"):
+            skipped_laps += 1
             continue
-        fixed_yaw.update(yaws)
+        if pts[0] in yaws:
+            fixed_yaw[len(path) - 1] = yaws[pts[0]]
         for q in pts[1:]:
-            path.append(tuple(q))
-            kinds.append("lap")
+            append(q, "lap", yaws.get(q))
         here = path[-1]
 
+    lines = _bridged(lanes(lane_area, angle, spacing), lapped, angle)
     cells = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs if t1 - t0 > 2 * end_trim + EDGE_EPS])
-                       for v, segs in lanes(lane_area, angle, spacing)])
+                       for v, segs in lines])
     n_lanes = sum(len(c) for c in cells)
     base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(), params.body_clearance)
     step = _line_step(cells)
 
-    def u_turn(end, before_end, nxt):
-        """Join the lane ending at ``end`` (lane frame; ``before_end`` its start) to the lane
-        starting at ``nxt`` on a neighbouring line, heading back, by a U-turn driven without
-        stopping, if base_link stays in the safety zone with the outline the body sweeps
-        ``body_clearance`` off every obstacle. Appends it to the path; False if it does not fit."""
+    def u_turn_way(end, before_end, nxt):
+        """The U-turn, driven without stopping, from the lane ending at ``end`` (lane frame;
+        ``before_end`` its start) to the lane starting at ``nxt`` on a neighbouring line, heading
+        back: [(disc point, yaw)] in the map frame ending at ``nxt``, or None unless base_link
+        stays in the safety zone with the outline the body sweeps ``body_clearance`` off every
+        obstacle."""
         heading_sign = 1.0 if end[0] > before_end[0] else -1.0
         if abs(abs(nxt[1] - end[1]) - step) > 0.25 * step:
-            return False
+            return None
         turn = _u_turn(end, nxt, heading_sign, cutter)
         bases = [tuple(p) for p in _rotate([t[2] for t in turn], angle)]
         start_base = tuple(_rotate([turn_start_base(end, heading_sign, cutter)], angle)[0])
         if not all(base_check.sweep_ok(p, q, footprint) for p, q in zip([start_base] + bases[:-1], bases)):
-            return False
+            return None
         discs = [tuple(p) for p in _rotate([t[0] for t in turn], angle)]
         discs[-1] = tuple(_rotate([nxt], angle)[0])
-        for d, t in zip(discs, turn):
-            fixed_yaw[d] = t[1] + angle
-        fixed_yaw[path[-1]] = (0.0 if heading_sign > 0 else math.pi) + angle
-        path.extend(discs)
-        kinds.extend(["turn"] * len(discs))
+        return [(d, t[1] + angle) for d, t in zip(discs, turn)]
+
+    def u_turn(end, before_end, nxt):
+        """Append the U-turn (see ``u_turn_way``); False if it does not fit."""
+        way = u_turn_way(end, before_end, nxt)
+        if way is None:
+            return False
+        fixed_yaw[len(path) - 1] = (0.0 if end[0] > before_end[0] else math.pi) + angle
+        for d, yaw in way:
+            append(d, "turn", yaw)
         return True
 
-    todo = list(range(len(cells)))
-    last_lane = None   # (end, start) of the lane just mown, in the lane frame
-    while todo:
-        ref = here if here is not None else tuple(_rotate(_zigzag(cells[todo[0]], False, False)[0], angle))
-        options = []
-        for ci in todo:
-            for rev in (False, True):
-                for right in (False, True):
-                    local = _zigzag(cells[ci], rev, right)
-                    pts = _rotate(local, angle)
-                    # a cell that starts on the neighbouring line, heading back, is joined by a
-                    # U-turn: prefer it to any transit
-                    adjacent = (last_lane is not None and abs(abs(local[0][1] - last_lane[0][1]) - step) < 0.25 * step
-                                and (local[1][0] - local[0][0]) * (last_lane[0][0] - last_lane[1][0]) < 0.0)
-                    dist = math.hypot(pts[0][0] - ref[0], pts[0][1] - ref[1])
-                    options.append((0 if adjacent else 1, dist, ci, local))
-        options.sort(key=lambda o: o[:2])
-        for rank, _, ci, local in options:
-            if rank == 0 and u_turn(last_lane[0], last_lane[1], local[0]):
-                break
-        else:
-            _, _, ci, local = min(options, key=lambda o: o[1])
-            if not go_to(tuple(_rotate([local[0]], angle)[0]), "transit"):
-                todo.remove(ci)
-                continue
-        todo.remove(ci)
+    # Every cell in four variants (which line first, which end first); the order that makes the
+    # joins shortest: a U-turn where the next cell starts on the neighbouring line heading back,
+    # else a transit, and a cell that no transit leaves last.
+    variants = [[_zigzag(cell, rev, right) for rev in (False, True) for right in (False, True)] for cell in cells]
+    locals_ = [v for vs in variants for v in vs]
+    entries = [tuple(_rotate([v[0]], angle)[0]) for v in locals_]
+    exits = [tuple(_rotate([v[-1]], angle)[0]) for v in locals_]
+    order = []
+    u_turn_joins = set()   # (state, state) joined by a U-turn
+    if locals_:
+        here_pt = here if here is not None else entries[0]
+        start_costs = router.costs([here_pt], entries)[0]
+        join_costs = router.costs(exits, entries)
+        # no transit: the way back along the path; it is shorter the nearer the next cell
+        dead = DEAD_END_COST + np.hypot(*(np.asarray(exits)[:, None, :] - np.asarray(entries)[None, :, :]).T).T
+        # a transit starts and ends with a turn in place; a U-turn is driven through
+        join_costs = np.where(np.isfinite(join_costs), join_costs + 2 * params.turn_cost_m, dead)
+        for s, a in enumerate(locals_):
+            for t, b in enumerate(locals_):
+                if t // 4 != s // 4 and (b[1][0] - b[0][0]) * (a[-2][0] - a[-1][0]) > 0.0:
+                    way = u_turn_way(a[-1], a[-2], b[0])
+                    if way is not None:
+                        u_turn_joins.add((s, t))
+                        join_costs[s, t] = _polyline_length([exits[s]] + [d for d, _ in way])
+        order = order_cells(start_costs, join_costs)
+
+    skipped_cells = []   # (cell, area its lanes would have mown) that no way reached
+    last = None          # the state just mown, if it ended where planned
+    for ci, variant in order:
+        local = variants[ci][variant]
+        state = 4 * ci + variant
+        previous = locals_[last] if last is not None else None
+        joined = (last, state) in u_turn_joins and u_turn(previous[-1], previous[-2], local[0])
+        last = None
+        if not joined and not go_to(tuple(_rotate([local[0]], angle)[0]), "transit"):
+            skipped_cells.append((ci, sum(t1 - t0 for _, t0, t1 in cells[ci]) * spacing))
+            continue
         pts = [tuple(p) for p in _rotate(local, angle)]
         for k in range(1, len(pts)):
             if k % 2 == 1:
-                path.append(pts[k])
-                kinds.append("lane")
+                append(pts[k], "lane")
                 continue
             if u_turn(local[k - 1], local[k - 2], local[k]):
                 continue
             route = router.route(path[-1], pts[k])
             if route is None:
+                lines = cells[ci][::-1] if variant >= 2 else cells[ci]
+                skipped_cells.append((ci, sum(t1 - t0 for _, t0, t1 in lines[k // 2:]) * spacing))
                 break
             for q in route[1:]:
-                path.append(tuple(q))
-                kinds.append("turn")
-        last_lane = (local[-1], local[-2]) if len(local) >= 2 and kinds[-1] == "lane" else None
-        here = path[-1]
+                append(q, "turn")
+        else:
+            last = state
 
-    path, kinds = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw)
+    path, kinds, fixed_yaw = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw)
     return Plan(waypoints=_to_waypoints(path, kinds, cutter, fixed_yaw), disc_path=path, domain=domain,
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
-                islands=len(islands), islands_skipped=islands_skipped)
+                islands=len(islands), islands_skipped=islands_skipped, skipped_cells=skipped_cells,
+                skipped_laps=skipped_laps, ways_back=ways_back)
+
+
+def plan_shortfall(plan: Plan) -> str:
+    """What the plan leaves out because no way reaches it (cells, the rest of a cell, lap rings,
+    with the lane area lost), and the ways back out of dead ends, as one line; '' if nothing."""
+    parts = []
+    if plan.skipped_cells:
+        cells = ", ".join(f"cell {ci} ({area:.1f} m^2)" for ci, area in plan.skipped_cells)
+        parts.append(f"unreachable, not planned: {cells}, {plan.skipped_area:.1f} m^2 of lanes in all")
+    if plan.skipped_laps:
+        parts.append(f"{plan.skipped_laps} lap ring(s) unreachable, not planned")
+    if plan.ways_back:
+        parts.append(f"{len(plan.ways_back)} way(s) back out of dead ends, {sum(plan.ways_back):.1f} m")
+    return "; ".join(parts)
 
 
 def body_conflicts(waypoints, obstacles, footprint: Footprint, clearance, turn_threshold=CORNER_SPLIT):

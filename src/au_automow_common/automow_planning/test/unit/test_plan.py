@@ -10,7 +10,7 @@ from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_maps.geometry import grow, shrink
 from automow_planning.plan import (CORNER_SPLIT, Cutter, _BaseCheck, Footprint, PlanError, PlannerParams, TransitRouter,
                                    _nearest_ring_start, body_conflicts, choose_angle, cuttable_area, decompose, lanes,
-                                   obstacles_from_map, plan_mow, swaths)
+                                   obstacles_from_map, order_cells, plan_mow, plan_shortfall, swaths)
 from rosshaun_description.dimensions import load_dimensions
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 
@@ -333,4 +333,64 @@ def test_a_dead_end_strip_does_not_strand_the_rest_of_the_lawn():
     plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(overlap=0.03), obstacles=obstacles,
                     start=(CUTTER.x, 0.0))
     swept = LineString(plan.disc_path).buffer(CUTTER.radius)
-    assert swept.intersection(zones.cut_area).area > 0.9 * zones.cut_area.area
+    assert swept.intersection(zones.cut_area).area > 0.94 * zones.cut_area.area
+    # The laps end in that strip, so its cell comes first and the plan leaves it once by the way
+    # back (2.8 m); the other cells are ordered so that no other way back is needed.
+    assert plan.skipped_cells == [] and len(plan.ways_back) == 1 and plan.ways_back[0] < 4.0
+    # The way back is driven facing back: its waypoints keyed by index, not by point, do not
+    # take the way out's headings at the same points.
+    seen = {}
+    reversed_points = 0
+    for i, (p, wp) in enumerate(zip(plan.disc_path, plan.waypoints)):
+        if p in seen and wp.kind == "transit" and plan.waypoints[seen[p]].kind == "turn":
+            first = plan.waypoints[seen[p]].yaw
+            assert abs(math.atan2(math.sin(wp.yaw - first), math.cos(wp.yaw - first))) > math.pi / 2
+            reversed_points += 1
+        seen.setdefault(p, i)
+    assert reversed_points >= 5
+
+
+def test_cells_are_ordered_for_the_shortest_joins_and_dead_ends_last():
+    # Three cells in a row, one variant each: 0 -> 1 -> 2 costs 2; greedy from cell 1 (start
+    # nearest) would cost more. Cell 0's exit leads nowhere: it must be the last.
+    inf = np.inf
+    start = np.array([5.0, 1.0, 5.0])
+    joins = np.array([[0.0, inf, inf],
+                      [1.0, 0.0, 4.0],
+                      [9.0, 1.0, 0.0]])
+    order = order_cells(start, joins, variants=1)
+    assert order == [(2, 0), (1, 0), (0, 0)] or order == [(1, 0), (2, 0), (0, 0)]
+    assert order[-1] == (0, 0)
+    # with more cells than the exact search takes, the nearest-next order still visits all once
+    rng = np.random.default_rng(3)
+    big = order_cells(rng.uniform(1, 9, 14 * 4), rng.uniform(1, 9, (14 * 4, 14 * 4)), variants=4, exact_limit=5)
+    assert sorted(c for c, _ in big) == list(range(14))
+
+
+def test_the_exact_cell_order_is_no_longer_than_any_other():
+    import itertools
+    rng = np.random.default_rng(7)
+    n, variants = 5, 2
+    start = rng.uniform(0, 10, n * variants)
+    joins = rng.uniform(0, 10, (n * variants, n * variants))
+
+    def cost(order):
+        states = [c * variants + v for c, v in order]
+        return start[states[0]] + sum(joins[a, b] for a, b in zip(states, states[1:]))
+
+    best = min(cost([(c, v) for c, v in zip(perm, vs)])
+               for perm in itertools.permutations(range(n)) for vs in itertools.product(range(variants), repeat=n))
+    assert cost(order_cells(start, joins, variants=variants)) == pytest.approx(best)
+
+
+def test_a_lawn_no_way_reaches_is_reported_not_dropped_silently():
+    # Two lawns 3 m apart with nothing to drive on between them: the start's lawn is mown, the
+    # other's laps and cells are reported with the lane area they would have mown.
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (4, 0), (4, 3), (0, 3)], [(7, 0), (11, 0), (11, 3), (7, 3)]],
+                                    no_go=[]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0))
+    assert plan.skipped_cells and plan.skipped_laps >= 1
+    assert all(p[0] < 5.5 for p in plan.disc_path)
+    far = zones.cut_area.intersection(Polygon([(5.5, -1), (12, -1), (12, 4), (5.5, 4)])).area
+    assert 0.5 * far < plan.skipped_area < far
+    assert "unreachable" in plan_shortfall(plan) and f"{plan.skipped_area:.1f} m^2" in plan_shortfall(plan)
