@@ -23,7 +23,12 @@ hours of random mowing at the physics' ~12x real time would not fit the bench (s
 ``Kinematic``).
 
 Figures (the last line, JSON): covered_fraction_gt_localization (mean over seeds),
-covered_fraction_full_stack (null: the full stack is not run by this bench),
+covered_fraction_full_stack (not run here: the full stack - mapping drive, recorded perimeter,
+amcl, move_base, path_planner, cutter_control - is what the lead's ``./rosshaun demo`` runs;
+``--full-stack-report out/report.json`` takes that run's ``coverage_fraction``, the truly cut
+share of the robot's own cut area, if its ``world`` is this bench's world, else it is an error;
+without the option it is null. Its denominator is the cut area the robot recorded, not the
+cuttable area of the world's cut area used above, and it is one seed),
 run_time_s, path_length_m (base_link), overlap_fraction (1 - cut area gained / area swept by
 the blade while on), rate_m2_per_h (cuttable area cut per hour of run), rate_fraction_of_ideal
 (rate / (cruise speed x cut width)), random_time_to_95_s / random_time_to_99_s (mean; null if
@@ -32,6 +37,7 @@ boundary_crossings (base_link leaving the boundary, all runs). COVERAGE_BENCH_DU
 saves each planned run's grass raster to <prefix>_<seed>.npz.
 
     ./rosshaun bench coverage [--seeds 0 1 2] [--random-cap-s 28800] [--world garden_default] [--jobs 3]
+                              [--skip-random] [--full-stack-report out/report.json]
 """
 import argparse
 import json
@@ -205,9 +211,11 @@ def _segments(waypoints):
     dropped. A vertex is a stop where the heading turns by more than CORNER; the curvature of a
     segment is its end vertices' turning spread over it (a polygonised arc's own curvature)."""
     pts = [(waypoints[0].x, waypoints[0].y)]
+    kinds = []
     for wp in waypoints[1:]:
         if math.hypot(wp.x - pts[-1][0], wp.y - pts[-1][1]) > 1e-4:
             pts.append((wp.x, wp.y))
+            kinds.append(getattr(wp, "kind", "transit"))
     pts = np.asarray(pts)
     d = np.diff(pts, axis=0)
     headings = np.arctan2(d[:, 1], d[:, 0])
@@ -218,14 +226,18 @@ def _segments(waypoints):
     curvature = np.zeros(len(lengths))
     curvature[:-1] += 0.5 * smooth / lengths[:-1]
     curvature[1:] += 0.5 * smooth / lengths[1:]
-    return pts, headings, lengths, curvature, stop
+    return pts, headings, lengths, curvature, stop, kinds
 
 
-def _turn_in_place(sim, target, deadline):
+def _turn_in_place(sim, target, deadline, spent):
     dims = sim.dims
+    start = sim.time
     while sim.time < deadline:
         err = angle_diff(target, sim.robot.pose.yaw)
         if abs(err) < 0.02:
+            if sim.time > start:
+                spent["turn in place"] = spent.get("turn in place", 0.0) + sim.time - start
+                spent["stops"] = spent.get("stops", 0) + 1
             return True
         omega = math.copysign(min(TURN_RATE, math.sqrt(2.0 * YAW_ACCEL * abs(err)),
                                   abs(sim.robot.omega) + YAW_ACCEL * sim.config.physics_dt), err)
@@ -234,22 +246,24 @@ def _turn_in_place(sim, target, deadline):
     return False
 
 
-def follow(sim, waypoints, max_time):
+def follow(sim, waypoints, max_time, spent=None):
     """Drive base_link along the waypoints' polyline the way a path-following local planner
     would (the plan's lane ends are goals, points in between only shape the path): heading and
     lateral error feedback plus the path's curvature, at cruise speed where straight, slower on
     arcs (yaw rate <= TURN_RATE), braking to a stop only at vertices that turn by more than
     CORNER, where it turns in place. A stretch between stops not done within 30 s + 10 s/m
-    (path_planner's default goal timeout) is given up; returns how many were."""
+    (path_planner's default goal timeout) is given up; returns how many were. ``spent`` (a dict)
+    sums the time driven on each kind of waypoint, turning in place and the number of stops."""
     dims = sim.dims
+    spent = {} if spent is None else spent
     # move_base takes the robot from wherever it stands to the first waypoint: straight, here
     p = sim.robot.pose
-    pts, headings, lengths, curvature, stop = _segments([SimpleNamespace(x=p.x, y=p.y)] + list(waypoints))
+    pts, headings, lengths, curvature, stop, kinds = _segments([SimpleNamespace(x=p.x, y=p.y)] + list(waypoints))
     given_up = 0
     n = len(lengths)
     j = 0
     while j < n and sim.time < max_time:
-        if not _turn_in_place(sim, headings[j], min(max_time, sim.time + 30.0)):
+        if not _turn_in_place(sim, headings[j], min(max_time, sim.time + 30.0), spent):
             given_up += 1
         # the stretch: segments j..k, k the last before a stop (or the end)
         k = j
@@ -294,6 +308,7 @@ def follow(sim, waypoints, max_time):
             omega = max(-TURN_RATE, min(TURN_RATE, omega))
             sim.set_wheel_speeds(*wheel_speeds(v, omega, dims))
             sim.step()
+            spent[kinds[seg]] = spent.get(kinds[seg], 0.0) + sim.config.physics_dt
         sim.set_wheel_speeds(0.0, 0.0)
         sim.step()
         j = k + 1
@@ -308,7 +323,10 @@ def planned_run(world, seed, zones, cuttable, plan, cutter):
     sim.add_step_hook(Blade(zones, cutter))
     sim.add_step_hook(audit)
     covered = Covered(sim, cuttable)
-    given_up = follow(sim, plan.waypoints, max_time=4 * 3600.0)
+    spent = {}
+    given_up = follow(sim, plan.waypoints, max_time=4 * 3600.0, spent=spent)
+    log("planned seed %d: time by waypoint kind: %s" % (seed, ", ".join(
+        f"{k} {v:.0f} s" if k != "stops" else f"{v} stops" for k, v in sorted(spent.items()))))
     area = covered.area()
     if os.environ.get("COVERAGE_BENCH_DUMP"):
         np.savez_compressed(f"{os.environ['COVERAGE_BENCH_DUMP']}_{seed}.npz", cut=sim.grass.cut, mask=covered.mask,
@@ -462,6 +480,24 @@ def run_job(kind, seed, world_name, random_cap_s):
     return b
 
 
+def full_stack_coverage(path, world_name):
+    """``coverage_fraction`` of a demo's report.json (rosshaun_bringup), checked to be a run of
+    ``world_name``; None without a path."""
+    if path is None:
+        return None
+    try:
+        with open(path) as f:
+            report = json.load(f)
+    except (OSError, ValueError) as e:
+        raise SystemExit(f"--full-stack-report {path}: cannot read it as JSON ({e})")
+    if report.get("world") != world_name:
+        raise SystemExit(f"--full-stack-report {path}: a run of world {report.get('world')!r}, not {world_name!r}")
+    value = report.get("coverage_fraction")
+    if not isinstance(value, (int, float)):
+        raise SystemExit(f"--full-stack-report {path}: no numeric coverage_fraction (got {value!r})")
+    return round(float(value), 4)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--world", default="garden_default")
@@ -469,7 +505,11 @@ def main():
     parser.add_argument("--random-cap-s", type=float, default=8 * 3600.0)
     parser.add_argument("--skip-random", action="store_true")
     parser.add_argument("--jobs", type=int, default=3, help="runs in parallel processes")
+    parser.add_argument("--full-stack-report", metavar="PATH",
+                        help="a ./rosshaun demo report.json of the same world: its coverage_fraction is "
+                             "covered_fraction_full_stack (null without)")
     args = parser.parse_args()
+    full_stack = full_stack_coverage(args.full_stack_report, args.world)
 
     jobs = [("planned", seed) for seed in args.seeds]
     if not args.skip_random:
@@ -490,7 +530,7 @@ def main():
     rate = mean("rate", runs)
     result = {
         "covered_fraction_gt_localization": round(mean("covered", runs), 4),
-        "covered_fraction_full_stack": None,
+        "covered_fraction_full_stack": full_stack,
         "run_time_s": round(mean("run_time", runs), 1),
         "path_length_m": round(mean("path_length", runs), 1),
         "overlap_fraction": round(mean("overlap", runs), 4),
