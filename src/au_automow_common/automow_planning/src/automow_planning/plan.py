@@ -335,8 +335,10 @@ def island_laps(obstacles, domain, safety, cutter: Cutter, footprint: Footprint,
     inside = prep(shrink(domain, EDGE_EPS))
     check = _BaseCheck(safety, obstacles, side)
     laps, skipped = [], 0
-    for component in polygons_of(obstacles):
-        hull = component.convex_hull
+    # Obstacles the body could not pass between (a trunk the SLAM map shows as a few specks)
+    # are one island.
+    for group in polygons_of(grow(obstacles, side)):
+        hull = obstacles.intersection(group).convex_hull
         if not hull.within(safety):
             continue   # walls and fences at the lawn's edge are no islands: the edge laps follow them
         for k in range(n_rings):
@@ -349,17 +351,16 @@ def island_laps(obstacles, domain, safety, cutter: Cutter, footprint: Footprint,
             leads = (_HopLeads(inner, cutter, check, obstacles, turn_clear)
                      if side + k * spacing >= turn_clear else _TangentLeads(cutter, check, inside))
             if ok.all():
-                options = _closed_tours(ring, tangents, cutter, leads)
+                found = [_closed_tours(ring, tangents, cutter, leads)]
             else:
-                options = []
-                for run in _true_runs(ok):
-                    for order in (run, run[::-1]):
-                        tour = _open_tour(ring[order], tangents[order] * (1 if order is run else -1), cutter, leads)
-                        if tour is not None:
-                            options.append(tour)
-            if options:
-                laps.append(IslandLap(options))
-            elif k == 0:
+                # every arc the safety zone leaves is one lap, driven either way
+                found = [[tour for order in (run, run[::-1])
+                          for tour in [_open_tour(ring[order], tangents[order] * (1 if order is run else -1), cutter,
+                                                  leads)] if tour is not None]
+                         for run in _true_runs(ok) if len(run) * step >= MIN_ARC]
+            found = [options for options in found if options]
+            laps.extend(IslandLap(options) for options in found)
+            if not found and k == 0:
                 skipped += 1
     return laps, skipped
 
@@ -697,10 +698,13 @@ class TransitRouter:
             grid[ok] = dist[:, np.maximum(nt, 0)] + gs[ok][:, None] + gt[None, :]
             grid[:, nt < 0] = np.inf
             out = grid
-        for i, a in enumerate(sources):
-            for j, b in enumerate(targets):
-                if self.visible(a, b):
-                    out[i, j] = math.hypot(b[0] - a[0], b[1] - a[1])
+        src, dst = np.asarray(sources), np.asarray(targets)
+        straight = np.hypot(src[:, None, 0] - dst[None, :, 0], src[:, None, 1] - dst[None, :, 1])
+        # the grid's 8 directions make a path up to 8 % longer than the straight line: look for
+        # a line of sight only where that could matter
+        for i, j in zip(*np.nonzero(~(out <= 1.09 * straight + 2 * self._res))):
+            if self.visible(sources[i], targets[j]):
+                out[i, j] = straight[i, j]
         return out
 
     def distances_to(self, p, points):
@@ -973,6 +977,73 @@ def _bridged(lines, area, angle):
     return out
 
 
+MIN_ARC = 0.3       # [m] shorter arcs of an island ring (between what the safety zone cuts) are not driven
+EXTRA_OPTIONS = 6   # ways to drive an island ring (or start an inner ring) weighed for its place
+
+
+def _signed_area(ring):
+    pts = np.asarray(ring, dtype=float)
+    x, y = pts[:, 0], pts[:, 1]
+    return 0.5 * float(np.sum(x[:-1] * y[1:] - x[1:] * y[:-1]))
+
+
+def _ring_starts(ring, n=4):
+    """A closed ring restarted at up to ``n`` places spread along it (each on a straight edge if
+    it has one, see ``_nearest_ring_start``)."""
+    line = LineString(ring)
+    starts = []
+    for k in range(n):
+        q = line.interpolate(line.length * k / n).coords[0]
+        restarted = _nearest_ring_start(ring, q)
+        if all(restarted[0] != other[0] for other in starts):
+            starts.append(restarted)
+    return starts
+
+
+def _insert_extras(sequence, extras, here, entries, exits, join_costs, router, transit_extra):
+    """``sequence`` ([("cell", state)], joined as ``join_costs`` says) with every item of
+    ``extras`` (each a list of options: (disc points, yaws)) inserted, one at a time, where it
+    adds the least: estimated transits (plus ``transit_extra`` each) into and out of it, minus
+    the join it replaces. Returns [("cell", state) or ("extra", option)]."""
+    options = [(i, o) for i, opts in enumerate(extras) for o in opts]
+    o_in = [o[0][0] for _, o in options]
+    o_out = [o[0][-1] for _, o in options]
+    n_c = len(entries)
+    sources = [here] + list(exits) + o_out
+    targets = list(entries) + o_in
+    cost = router.costs(sources, targets) + transit_extra
+    cost[~np.isfinite(cost)] = DEAD_END_COST
+    if join_costs is not None and n_c:
+        cost[1:1 + n_c, :n_c] = join_costs
+    # rows: 0 = here, 1 + s = cell state s's exit, 1 + n_c + j = option j's exit;
+    # columns: s = cell state s's entry, n_c + j = option j's entry
+    seq = [("cell", s, None) for _, s in sequence]
+
+    def out_row(item):
+        return 1 + item[1] if item[0] == "cell" else 1 + n_c + item[2]
+
+    def in_col(item):
+        return item[1] if item[0] == "cell" else n_c + item[2]
+
+    left = set(range(len(extras)))
+    while left:
+        best = None
+        for j, (i, _) in enumerate(options):
+            if i not in left:
+                continue
+            for pos in range(len(seq) + 1):
+                before = 0 if pos == 0 else out_row(seq[pos - 1])
+                add = cost[before, n_c + j]
+                if pos < len(seq):
+                    add += cost[1 + n_c + j, in_col(seq[pos])] - cost[before, in_col(seq[pos])]
+                if best is None or add < best[0]:
+                    best = (add, pos, j, i)
+        _, pos, j, i = best
+        seq.insert(pos, ("extra", None, j))
+        left.discard(i)
+    return [("cell", s) if kind == "cell" else ("extra", options[j][1]) for kind, s, j in seq]
+
+
 def order_cells(start_costs, join_costs, variants=4, exact_limit=11):
     """The order to mow the cells in: [(cell, variant)] that visits every cell once, starting
     with ``start_costs[s]`` and joining state ``s`` to ``t`` with ``join_costs[s, t]`` (state
@@ -1103,8 +1174,11 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
 
     skipped_laps = 0
     here = tuple(start) if start is not None else None
-    # Laps first (the lawn's edges and the islands), nearest first; each option a polyline.
-    remaining = [("ring", r) for r in rings] + [("island", lap) for lap in islands]
+    # The lawn's outer edges first, nearest first; the rings inside (around no-go areas and
+    # obstacles) and the islands' rings are mown between the cells, where the lanes pass by.
+    outer = [r for r in rings if _signed_area(r) > 0.0]
+    inner = [r for r in rings if _signed_area(r) <= 0.0]
+    remaining = [("ring", r) for r in outer]
     while remaining:
         ref = here if here is not None else (remaining[0][1][0] if remaining[0][0] == "ring"
                                              else remaining[0][1].options[0][0][0])
@@ -1185,15 +1259,47 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
                         u_turn_joins.add((s, t))
                         join_costs[s, t] = _polyline_length([exits[s]] + [d for d, _ in way])
         order = order_cells(start_costs, join_costs)
+    sequence = [("cell", 4 * ci + variant) for ci, variant in order]
+
+    # The inner rings and the islands' rings, each put where it lengthens the joins least.
+    extras = [[(ring, {}) for ring in _ring_starts(r)] for r in inner]
+    extras += [lap.options[::max(1, len(lap.options) // EXTRA_OPTIONS)][:EXTRA_OPTIONS] for lap in islands]
+    if extras:
+        here_pt = here if here is not None else (entries[0] if entries else extras[0][0][0][0])
+        sequence = _insert_extras(sequence, extras, here_pt, entries, exits, join_costs if locals_ else None,
+                                  router, 2 * params.turn_cost_m)
+
+    def lengthened(p, towards, by):
+        """Lane end ``p`` (lane frame) moved ``by`` away from ``towards`` along the lane."""
+        return (p[0] + math.copysign(by, p[0] - towards[0]), p[1])
 
     skipped_cells = []   # (cell, area its lanes would have mown) that no way reached
     last = None          # the state just mown, if it ended where planned
-    for ci, variant in order:
-        local = variants[ci][variant]
-        state = 4 * ci + variant
+    for n_item, (kind, what) in enumerate(sequence):
+        if kind == "extra":
+            pts, yaws = what
+            last = None
+            if not go_to(pts[0], "transit"):
+                skipped_laps += 1
+                continue
+            if pts[0] in yaws:
+                fixed_yaw[len(path) - 1] = yaws[pts[0]]
+            for q in pts[1:]:
+                append(q, "lap", yaws.get(q))
+            continue
+        state = what
+        ci, variant = divmod(state, 4)
+        local = list(variants[ci][variant])
         previous = locals_[last] if last is not None else None
         joined = (last, state) in u_turn_joins and u_turn(previous[-1], previous[-2], local[0])
         last = None
+        # Lane ends are trimmed so that U-turns fit inside the last lap; where a transit joins
+        # instead, the lane runs on to its line's end (else a wedge by the lap stays uncut).
+        if not joined:
+            local[0] = lengthened(local[0], local[1], end_trim)
+        following = sequence[n_item + 1] if n_item + 1 < len(sequence) else None
+        if following is None or following[0] != "cell" or (state, following[1]) not in u_turn_joins:
+            local[-1] = lengthened(local[-1], local[-2], end_trim)
         if not joined and not go_to(tuple(_rotate([local[0]], angle)[0]), "transit"):
             skipped_cells.append((ci, sum(t1 - t0 for _, t0, t1 in cells[ci]) * spacing))
             continue

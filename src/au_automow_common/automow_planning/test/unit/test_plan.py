@@ -10,7 +10,8 @@ from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_maps.geometry import grow, shrink
 from automow_planning.plan import (CORNER_SPLIT, Cutter, _BaseCheck, Footprint, PlanError, PlannerParams, TransitRouter,
                                    _nearest_ring_start, body_conflicts, choose_angle, cuttable_area, decompose, lanes,
-                                   obstacles_from_map, order_cells, plan_mow, plan_shortfall, swaths)
+                                   _to_waypoints, obstacles_from_map, order_cells, plan_mow, plan_shortfall,
+                                   swaths)
 from rosshaun_description.dimensions import load_dimensions
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 
@@ -333,21 +334,22 @@ def test_a_dead_end_strip_does_not_strand_the_rest_of_the_lawn():
     plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(overlap=0.03), obstacles=obstacles,
                     start=(CUTTER.x, 0.0))
     swept = LineString(plan.disc_path).buffer(CUTTER.radius)
-    assert swept.intersection(zones.cut_area).area > 0.94 * zones.cut_area.area
-    # The laps end in that strip, so its cell comes first and the plan leaves it once by the way
-    # back (2.8 m); the other cells are ordered so that no other way back is needed.
-    assert plan.skipped_cells == [] and len(plan.ways_back) == 1 and plan.ways_back[0] < 4.0
-    # The way back is driven facing back: its waypoints keyed by index, not by point, do not
-    # take the way out's headings at the same points.
-    seen = {}
-    reversed_points = 0
-    for i, (p, wp) in enumerate(zip(plan.disc_path, plan.waypoints)):
-        if p in seen and wp.kind == "transit" and plan.waypoints[seen[p]].kind == "turn":
-            first = plan.waypoints[seen[p]].yaw
-            assert abs(math.atan2(math.sin(wp.yaw - first), math.cos(wp.yaw - first))) > math.pi / 2
-            reversed_points += 1
-        seen.setdefault(p, i)
-    assert reversed_points >= 5
+    assert swept.intersection(zones.cut_area).area > 0.955 * zones.cut_area.area
+    # The cells are ordered so that the strip is entered and left where transits reach: the
+    # plan needs no way back along its own path (nearest-first ordering needed one) and leaves
+    # nothing out.
+    assert plan.skipped_cells == [] and plan.skipped_laps == 0 and sum(plan.ways_back) < 4.0
+
+
+def test_a_way_driven_back_faces_back():
+    # Fixed headings are keyed by path index: driving back over the points of a U-turn (a way
+    # back out of a dead end) does not take the way out's headings there.
+    points = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (1.0, 0.0), (0.0, 0.0)]
+    kinds = ["lane", "turn", "turn", "transit", "transit"]
+    wps = _to_waypoints(points, kinds, CUTTER, {1: 0.0, 2: 0.0})
+    assert wps[1].yaw == pytest.approx(0.0) and wps[3].yaw == pytest.approx(math.pi)
+    # base_link behind the disc along the heading, both ways
+    assert wps[1].x == pytest.approx(1.0 - CUTTER.x) and wps[3].x == pytest.approx(1.0 + CUTTER.x)
 
 
 def test_cells_are_ordered_for_the_shortest_joins_and_dead_ends_last():
@@ -394,3 +396,25 @@ def test_a_lawn_no_way_reaches_is_reported_not_dropped_silently():
     far = zones.cut_area.intersection(Polygon([(5.5, -1), (12, -1), (12, 4), (5.5, 4)])).area
     assert 0.5 * far < plan.skipped_area < far
     assert "unreachable" in plan_shortfall(plan) and f"{plan.skipped_area:.1f} m^2" in plan_shortfall(plan)
+
+
+def test_specks_the_body_cannot_pass_between_are_one_island():
+    # A trunk the SLAM map shows as two specks 0.15 m apart: the rings go round both (with one
+    # ring per speck, each ring ran into the other speck and was cut short).
+    from automow_planning.plan import island_laps, mow_domain
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (8, 0), (8, 3), (0, 3)]], no_go=[]), ZoneParams())
+    grid = OccupancyMap.empty(width=200, height=120, resolution=0.05, origin=(-1.0, -1.0, 0.0), value=FREE)
+    for cx in (3.9, 4.15):
+        c0, r0 = grid.world_to_cell(cx - 0.05, 1.45)
+        c1, r1 = grid.world_to_cell(cx + 0.05, 1.55)
+        grid.data[r0:r1, c0:c1] = OCCUPIED
+    obstacles = obstacles_from_map(grid)
+    assert len(obstacles.geoms) == 2
+    domain = mow_domain(zones.safety, zones.cut_area, CUTTER, obstacles, FOOTPRINT.turn_radius + 0.05, 0.001)
+    laps, skipped = island_laps(obstacles, domain, zones.safety, CUTTER, FOOTPRINT, 0.28, 0.05)
+    assert skipped == 0 and len(laps) == 2
+    for lap in laps:
+        ring = LineString(lap.options[0][0])
+        assert ring.distance(Point(3.9, 1.5)) > 0.2 and ring.distance(Point(4.15, 1.5)) > 0.2
+        xs = [p[0] for p in lap.options[0][0]]
+        assert min(xs) < 3.7 and max(xs) > 4.35
