@@ -814,7 +814,8 @@ def _split_corners(points, kinds, threshold, fixed_yaw):
     out, so the disc is on both segments' lines (not cutting the corner short). At a convex
     corner of the lawn's edge the short hop between the two swings the disc out of the cut area
     (the blade interlock stops it for that moment); base_link stays within one cutter offset of
-    the corner, inside the safety zone. Vertices in ``fixed_yaw`` (path index -> heading: it is
+    the corner, inside the safety zone. A vertex with a transit on either side is not split:
+    the robot turns there once (see ``_to_waypoints``). Vertices in ``fixed_yaw`` (path index -> heading: it is
     known) stay as they are. Returns the points, their kinds and ``fixed_yaw`` re-indexed."""
     out_pts, out_kinds = points[:1], kinds[:1]
     out_yaw = {0: fixed_yaw[0]} if 0 in fixed_yaw else {}
@@ -826,8 +827,8 @@ def _split_corners(points, kinds, threshold, fixed_yaw):
         if i + 1 >= len(points):
             continue
         a, b, c = points[i - 1], points[i], points[i + 1]
-        if i in fixed_yaw or a == b or b == c:
-            continue
+        if i in fixed_yaw or a == b or b == c or "transit" in (kinds[i], kinds[i + 1]):
+            continue   # on a transit's side the disc need not be on the line: one turn in place
         h0, h1 = math.atan2(b[1] - a[1], b[0] - a[0]), math.atan2(c[1] - b[1], c[0] - b[0])
         if abs(math.atan2(math.sin(h1 - h0), math.cos(h1 - h0))) > threshold:
             out_pts.append(points[i])
@@ -837,7 +838,8 @@ def _split_corners(points, kinds, threshold, fixed_yaw):
 
 def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
     """base_link waypoints for the disc path ``points``: at each point the robot faces along one
-    of its two segments - a lane if either is one, else their bisector; at a repeated point (a
+    of its two segments - a lane if either is one, the one that is no transit if one is, else
+    their bisector; at a repeated point (a
     corner, see ``_split_corners``) the first copy along the way in, the second along the way
     out - and base = disc - R(yaw) * offset, so each lane starts and ends with the disc on its
     line. The domain was shrunk by the offset, so every such base lies in the safety zone.
@@ -861,6 +863,9 @@ def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
             candidates = candidates[:1]                       # corner, way in
         elif i > 0 and points[i - 1] == points[i] and i + 1 < n:
             candidates = candidates[1:]                       # corner, way out
+        elif len(candidates) == 2 and (kinds[i] == "transit") != (kinds[i + 1] == "transit"):
+            # a transit's end or start: face along the lap, lane or turn, so the disc is on it
+            candidates = candidates[1:] if kinds[i] == "transit" else candidates[:1]
         if len(candidates) == 2 and not (candidates[0][0] or candidates[1][0]) and min(candidates[0][1], candidates[1][1]) > 0:
             # a smooth bend (an arc, a ring): face the bisector, so the base path is as smooth;
             # where a straight edge meets an arc, along the edge (else base_link's path along

@@ -418,3 +418,18 @@ def test_specks_the_body_cannot_pass_between_are_one_island():
         assert ring.distance(Point(3.9, 1.5)) > 0.2 and ring.distance(Point(4.15, 1.5)) > 0.2
         xs = [p[0] for p in lap.options[0][0]]
         assert min(xs) < 3.7 and max(xs) > 4.35
+
+
+def test_a_transit_turns_once_where_a_lap_corner_turns_twice():
+    # At a lap's corner the disc goes into the corner along both edges (two poses, a hop between);
+    # on a transit, or where it meets a lap or lane, the robot stops and turns once.
+    from automow_planning.plan import _split_corners
+    pts = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)]
+    lap, _, _ = _split_corners(pts, ["lap"] * 3, CORNER_SPLIT, {})
+    transit, _, _ = _split_corners(pts, ["transit"] * 3, CORNER_SPLIT, {})
+    into_lap, _, _ = _split_corners(pts, ["transit", "transit", "lap"], CORNER_SPLIT, {})
+    assert len(lap) == 4 and len(transit) == 3 and len(into_lap) == 3
+    # there it faces along the lap, so the disc starts on the lap's line
+    wps = _to_waypoints(into_lap, ["transit", "transit", "lap"], CUTTER)
+    assert wps[1].yaw == pytest.approx(math.pi / 2)
+    assert (wps[1].x, wps[1].y) == pytest.approx((1.0, -CUTTER.x))
