@@ -41,6 +41,7 @@ from rosshaun_description.dimensions import load_dimensions
 EDGE_EPS = 1e-3
 U_TURN_SEGMENTS = 12   # chords of the half circle between two lanes (15 degrees each)
 STRAIGHT_EDGE = 0.25   # [m] a lap segment this long (and 3x its neighbour) is an edge, not an arc
+MIN_WAYPOINT_GAP = 0.025  # [m] base_link steps shorter than this on a smooth stretch are dropped
 CORNER_SPLIT = 0.5     # [rad] a turn sharper than this is a stop to turn in place (see _split_corners)
 
 
@@ -836,6 +837,24 @@ def _split_corners(points, kinds, threshold, fixed_yaw):
     return out_pts, out_kinds, out_yaw
 
 
+def _without_crowding(waypoints, disc_path, min_gap=MIN_WAYPOINT_GAP):
+    """The waypoints (and their disc points) without those whose base_link lies within
+    ``min_gap`` of the one before on a smooth stretch: where a ring's points crowd (the disc
+    ahead of the axle on a bend), such a centimetre-long step turns the path's heading by more
+    than a stop's threshold and the robot would stop and turn there. Corners (a point placed
+    twice) and the last point stay."""
+    keep_w, keep_d = waypoints[:1], disc_path[:1]
+    for i in range(1, len(waypoints)):
+        wp, prev = waypoints[i], keep_w[-1]
+        corner = disc_path[i] == disc_path[i - 1] or (i + 1 < len(disc_path) and disc_path[i + 1] == disc_path[i])
+        if (i + 1 < len(waypoints) and not corner and wp.kind == waypoints[i + 1].kind
+                and math.hypot(wp.x - prev.x, wp.y - prev.y) < min_gap):
+            continue
+        keep_w.append(wp)
+        keep_d.append(disc_path[i])
+    return keep_w, keep_d
+
+
 def _to_waypoints(points, kinds, cutter: Cutter, fixed_yaw=None):
     """base_link waypoints for the disc path ``points``: at each point the robot faces along one
     of its two segments - a lane if either is one, the one that is no transit if one is, else
@@ -1326,7 +1345,8 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             last = state
 
     path, kinds, fixed_yaw = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw)
-    return Plan(waypoints=_to_waypoints(path, kinds, cutter, fixed_yaw), disc_path=path, domain=domain,
+    waypoints, path = _without_crowding(_to_waypoints(path, kinds, cutter, fixed_yaw), path)
+    return Plan(waypoints=waypoints, disc_path=path, domain=domain,
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
                 islands=len(islands), islands_skipped=islands_skipped, skipped_cells=skipped_cells,
                 skipped_laps=skipped_laps, ways_back=ways_back)

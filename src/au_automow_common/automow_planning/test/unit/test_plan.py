@@ -433,3 +433,16 @@ def test_a_transit_turns_once_where_a_lap_corner_turns_twice():
     wps = _to_waypoints(into_lap, ["transit", "transit", "lap"], CUTTER)
     assert wps[1].yaw == pytest.approx(math.pi / 2)
     assert (wps[1].x, wps[1].y) == pytest.approx((1.0, -CUTTER.x))
+
+
+def test_crowded_waypoints_on_a_smooth_stretch_are_thinned_but_corners_stay():
+    from automow_planning.plan import MIN_WAYPOINT_GAP, Waypoint, _without_crowding
+    xs = [0.0, 0.01, 0.05, 0.10, 0.10, 0.2]
+    ys = [0.0, 0.0, 0.0, 0.0, 0.0, 0.1]
+    discs = [(x, y) for x, y in zip(xs, ys)]
+    wps = [Waypoint(x, y, 0.0, "lap") for x, y in discs]
+    wps[4] = Waypoint(0.10, 0.005, 1.0, "turn")   # the corner's way out (same disc point)
+    kept, kept_discs = _without_crowding(wps, discs)
+    assert [w.x for w in kept] == [0.0, 0.05, 0.10, 0.10, 0.2] and len(kept_discs) == len(kept)
+    assert all(math.hypot(b.x - a.x, b.y - a.y) >= MIN_WAYPOINT_GAP or a.kind != b.kind or (da == db)
+               for a, b, da, db in zip(kept, kept[1:], kept_discs, kept_discs[1:]))
