@@ -10,7 +10,8 @@ from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_maps.geometry import grow, shrink
 from automow_planning.plan import (CORNER_SPLIT, Cutter, _BaseCheck, Footprint, PlanError, PlannerParams, TransitRouter,
                                    _nearest_ring_start, body_conflicts, choose_angle, cuttable_area, decompose, lanes,
-                                   obstacles_from_map, plan_mow, swaths)
+                                   _to_waypoints, obstacles_from_map, order_cells, plan_mow, plan_shortfall,
+                                   swaths)
 from rosshaun_description.dimensions import load_dimensions
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 
@@ -333,4 +334,115 @@ def test_a_dead_end_strip_does_not_strand_the_rest_of_the_lawn():
     plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(overlap=0.03), obstacles=obstacles,
                     start=(CUTTER.x, 0.0))
     swept = LineString(plan.disc_path).buffer(CUTTER.radius)
-    assert swept.intersection(zones.cut_area).area > 0.9 * zones.cut_area.area
+    assert swept.intersection(zones.cut_area).area > 0.955 * zones.cut_area.area
+    # The cells are ordered so that the strip is entered and left where transits reach: the
+    # plan needs no way back along its own path (nearest-first ordering needed one) and leaves
+    # nothing out.
+    assert plan.skipped_cells == [] and plan.skipped_laps == 0 and sum(plan.ways_back) < 4.0
+
+
+def test_a_way_driven_back_faces_back():
+    # Fixed headings are keyed by path index: driving back over the points of a U-turn (a way
+    # back out of a dead end) does not take the way out's headings there.
+    points = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (1.0, 0.0), (0.0, 0.0)]
+    kinds = ["lane", "turn", "turn", "transit", "transit"]
+    wps = _to_waypoints(points, kinds, CUTTER, {1: 0.0, 2: 0.0})
+    assert wps[1].yaw == pytest.approx(0.0) and wps[3].yaw == pytest.approx(math.pi)
+    # base_link behind the disc along the heading, both ways
+    assert wps[1].x == pytest.approx(1.0 - CUTTER.x) and wps[3].x == pytest.approx(1.0 + CUTTER.x)
+
+
+def test_cells_are_ordered_for_the_shortest_joins_and_dead_ends_last():
+    # Three cells in a row, one variant each: 0 -> 1 -> 2 costs 2; greedy from cell 1 (start
+    # nearest) would cost more. Cell 0's exit leads nowhere: it must be the last.
+    inf = np.inf
+    start = np.array([5.0, 1.0, 5.0])
+    joins = np.array([[0.0, inf, inf],
+                      [1.0, 0.0, 4.0],
+                      [9.0, 1.0, 0.0]])
+    order = order_cells(start, joins, variants=1)
+    assert order == [(2, 0), (1, 0), (0, 0)] or order == [(1, 0), (2, 0), (0, 0)]
+    assert order[-1] == (0, 0)
+    # with more cells than the exact search takes, the nearest-next order still visits all once
+    rng = np.random.default_rng(3)
+    big = order_cells(rng.uniform(1, 9, 14 * 4), rng.uniform(1, 9, (14 * 4, 14 * 4)), variants=4, exact_limit=5)
+    assert sorted(c for c, _ in big) == list(range(14))
+
+
+def test_the_exact_cell_order_is_no_longer_than_any_other():
+    import itertools
+    rng = np.random.default_rng(7)
+    n, variants = 5, 2
+    start = rng.uniform(0, 10, n * variants)
+    joins = rng.uniform(0, 10, (n * variants, n * variants))
+
+    def cost(order):
+        states = [c * variants + v for c, v in order]
+        return start[states[0]] + sum(joins[a, b] for a, b in zip(states, states[1:]))
+
+    best = min(cost([(c, v) for c, v in zip(perm, vs)])
+               for perm in itertools.permutations(range(n)) for vs in itertools.product(range(variants), repeat=n))
+    assert cost(order_cells(start, joins, variants=variants)) == pytest.approx(best)
+
+
+def test_a_lawn_no_way_reaches_is_reported_not_dropped_silently():
+    # Two lawns 3 m apart with nothing to drive on between them: the start's lawn is mown, the
+    # other's laps and cells are reported with the lane area they would have mown.
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (4, 0), (4, 3), (0, 3)], [(7, 0), (11, 0), (11, 3), (7, 3)]],
+                                    no_go=[]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0))
+    assert plan.skipped_cells and plan.skipped_laps >= 1
+    assert all(p[0] < 5.5 for p in plan.disc_path)
+    far = zones.cut_area.intersection(Polygon([(5.5, -1), (12, -1), (12, 4), (5.5, 4)])).area
+    assert 0.5 * far < plan.skipped_area < far
+    assert "unreachable" in plan_shortfall(plan) and f"{plan.skipped_area:.1f} m^2" in plan_shortfall(plan)
+
+
+def test_specks_the_body_cannot_pass_between_are_one_island():
+    # A trunk the SLAM map shows as two specks 0.15 m apart: the rings go round both (with one
+    # ring per speck, each ring ran into the other speck and was cut short).
+    from automow_planning.plan import island_laps, mow_domain
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (8, 0), (8, 3), (0, 3)]], no_go=[]), ZoneParams())
+    grid = OccupancyMap.empty(width=200, height=120, resolution=0.05, origin=(-1.0, -1.0, 0.0), value=FREE)
+    for cx in (3.9, 4.15):
+        c0, r0 = grid.world_to_cell(cx - 0.05, 1.45)
+        c1, r1 = grid.world_to_cell(cx + 0.05, 1.55)
+        grid.data[r0:r1, c0:c1] = OCCUPIED
+    obstacles = obstacles_from_map(grid)
+    assert len(obstacles.geoms) == 2
+    domain = mow_domain(zones.safety, zones.cut_area, CUTTER, obstacles, FOOTPRINT.turn_radius + 0.05, 0.001)
+    laps, skipped = island_laps(obstacles, domain, zones.safety, CUTTER, FOOTPRINT, 0.28, 0.05)
+    assert skipped == 0 and len(laps) == 2
+    for lap in laps:
+        ring = LineString(lap.options[0][0])
+        assert ring.distance(Point(3.9, 1.5)) > 0.2 and ring.distance(Point(4.15, 1.5)) > 0.2
+        xs = [p[0] for p in lap.options[0][0]]
+        assert min(xs) < 3.7 and max(xs) > 4.35
+
+
+def test_a_transit_turns_once_where_a_lap_corner_turns_twice():
+    # At a lap's corner the disc goes into the corner along both edges (two poses, a hop between);
+    # on a transit, or where it meets a lap or lane, the robot stops and turns once.
+    from automow_planning.plan import _split_corners
+    pts = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)]
+    lap, _, _ = _split_corners(pts, ["lap"] * 3, CORNER_SPLIT, {})
+    transit, _, _ = _split_corners(pts, ["transit"] * 3, CORNER_SPLIT, {})
+    into_lap, _, _ = _split_corners(pts, ["transit", "transit", "lap"], CORNER_SPLIT, {})
+    assert len(lap) == 4 and len(transit) == 3 and len(into_lap) == 3
+    # there it faces along the lap, so the disc starts on the lap's line
+    wps = _to_waypoints(into_lap, ["transit", "transit", "lap"], CUTTER)
+    assert wps[1].yaw == pytest.approx(math.pi / 2)
+    assert (wps[1].x, wps[1].y) == pytest.approx((1.0, -CUTTER.x))
+
+
+def test_crowded_waypoints_on_a_smooth_stretch_are_thinned_but_corners_stay():
+    from automow_planning.plan import MIN_WAYPOINT_GAP, Waypoint, _without_crowding
+    xs = [0.0, 0.01, 0.05, 0.10, 0.10, 0.2]
+    ys = [0.0, 0.0, 0.0, 0.0, 0.0, 0.1]
+    discs = [(x, y) for x, y in zip(xs, ys)]
+    wps = [Waypoint(x, y, 0.0, "lap") for x, y in discs]
+    wps[4] = Waypoint(0.10, 0.005, 1.0, "turn")   # the corner's way out (same disc point)
+    kept, kept_discs = _without_crowding(wps, discs)
+    assert [w.x for w in kept] == [0.0, 0.05, 0.10, 0.10, 0.2] and len(kept_discs) == len(kept)
+    assert all(math.hypot(b.x - a.x, b.y - a.y) >= MIN_WAYPOINT_GAP or a.kind != b.kind or (da == db)
+               for a, b, da, db in zip(kept, kept[1:], kept_discs, kept_discs[1:]))
