@@ -1,5 +1,6 @@
 """Figures of merit for SLAM runs (benchmarks and tests): absolute trajectory error after a rigid
-alignment, and precision / recall of occupied cells against a true raster with a tolerance."""
+alignment, precision / recall of occupied cells against a true raster with a tolerance, and the
+true cells a sensor could see from a route (the surfaces a map can contain at all)."""
 import numpy as np
 from scipy.ndimage import binary_dilation
 
@@ -41,9 +42,11 @@ def resample_to(grid: OccupancyMap, reference: OccupancyMap):
     return out
 
 
-def occupied_precision_recall(estimate: OccupancyMap, truth: OccupancyMap, tolerance_cells=1):
+def occupied_precision_recall(estimate: OccupancyMap, truth: OccupancyMap, tolerance_cells=1, observable=None):
     """(precision, recall) of occupied cells: a mapped occupied cell is right when a true one is
-    within ``tolerance_cells`` (8-neighbourhood), a true one is found when a mapped one is."""
+    within ``tolerance_cells`` (8-neighbourhood), a true one is found when a mapped one is.
+    ``observable`` (a mask on ``truth``'s cells, e.g. from :func:`visible_cells`) restricts the
+    recall to those true cells; precision always counts every true cell as right."""
     mapped = resample_to(estimate, truth)
     true_occ = truth.occupied()
     structure = np.ones((3, 3), dtype=bool)
@@ -52,8 +55,32 @@ def occupied_precision_recall(estimate: OccupancyMap, truth: OccupancyMap, toler
     outside = estimate.occupied().sum() - mapped.sum()  # mapped obstacles off the true raster: wrong
     n_mapped = mapped.sum() + outside
     precision = float((mapped & near_true).sum() / n_mapped) if n_mapped else 0.0
+    if observable is not None:
+        true_occ = true_occ & observable
     recall = float((true_occ & near_mapped).sum() / true_occ.sum()) if true_occ.sum() else 0.0
     return precision, recall
+
+
+def visible_cells(truth: OccupancyMap, poses, angles, max_range):
+    """Mask of ``truth``'s occupied cells that are the first occupied cell along some ray from
+    one of ``poses`` ((N, 3) sensor poses x, y, yaw in the raster's frame) at ``angles`` (sensor
+    frame) within ``max_range``: the obstacle surfaces the sensor could see from there. Cells
+    behind other obstacles (a wall behind a sofa, the sides of a counter standing against a
+    wall) or never within range are not in it. Rays are marched in quarter-cell steps."""
+    occupied = truth.occupied()
+    seen = np.zeros(occupied.shape, dtype=bool)
+    steps = np.arange(0.0, max_range, 0.25 * truth.resolution)
+    angles = np.asarray(angles, dtype=float)
+    for x, y, yaw in np.asarray(poses, dtype=float).reshape(-1, 3):
+        a = yaw + angles
+        c, r = truth.world_to_cell(x + np.cos(a)[:, None] * steps, y + np.sin(a)[:, None] * steps)
+        inside = truth.in_bounds(c, r)
+        hit = np.zeros(c.shape, dtype=bool)
+        hit[inside] = occupied[r[inside], c[inside]]
+        rays = np.nonzero(hit.any(axis=1))[0]
+        first = hit[rays].argmax(axis=1)
+        seen[r[rays, first], c[rays, first]] = True
+    return seen
 
 
 def rasterize(segments, circles, resolution, origin, width, height):
