@@ -291,3 +291,17 @@ def test_matcher_obstacles_are_cells_hit_twice_however_often_beams_crossed_them(
     assert not published.occupied()[r[0], c[0]]
     c, r = published.world_to_cell(*map(np.atleast_1d, centre(solid)))
     assert published.occupied()[r[0], c[0]]
+
+
+def test_published_map_can_require_more_than_one_hit():
+    tm = TileMap(0.05)
+    window = tm.window(0, 0, 10, 10)
+    cols = window.shape[1]
+    once, twice = 2 * cols + 2, 5 * cols + 5
+    tm.add(window, np.array([once, twice, twice]), np.array([], dtype=np.int64))
+    cell = lambda grid, i: grid.world_to_cell((i % cols + 0.5) * 0.05, (i // cols + 0.5) * 0.05)[::-1]
+    gmapping = tm.to_occupancy(0.25)
+    assert gmapping.occupied()[cell(gmapping, once)] and gmapping.occupied()[cell(gmapping, twice)]
+    strict = tm.to_occupancy(0.25, min_hits=SlamParams(occMinimumHits=2).occMinimumHits)
+    assert not strict.occupied()[cell(strict, once)] and strict.occupied()[cell(strict, twice)]
+    assert strict.data[cell(strict, once)] == 0  # seen, so free rather than unknown

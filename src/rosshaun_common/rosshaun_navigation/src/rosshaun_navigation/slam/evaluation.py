@@ -66,20 +66,22 @@ def visible_cells(truth: OccupancyMap, poses, angles, max_range):
     one of ``poses`` ((N, 3) sensor poses x, y, yaw in the raster's frame) at ``angles`` (sensor
     frame) within ``max_range``: the obstacle surfaces the sensor could see from there. Cells
     behind other obstacles (a wall behind a sofa, the sides of a counter standing against a
-    wall) or never within range are not in it. Rays are marched in quarter-cell steps."""
+    wall) or never within range are not in it. Rays are marched in quarter-cell steps, 64 at a
+    time (so a benchmark's peak memory stays the SLAM's own)."""
     occupied = truth.occupied()
     seen = np.zeros(occupied.shape, dtype=bool)
     steps = np.arange(0.0, max_range, 0.25 * truth.resolution)
     angles = np.asarray(angles, dtype=float)
     for x, y, yaw in np.asarray(poses, dtype=float).reshape(-1, 3):
-        a = yaw + angles
-        c, r = truth.world_to_cell(x + np.cos(a)[:, None] * steps, y + np.sin(a)[:, None] * steps)
-        inside = truth.in_bounds(c, r)
-        hit = np.zeros(c.shape, dtype=bool)
-        hit[inside] = occupied[r[inside], c[inside]]
-        rays = np.nonzero(hit.any(axis=1))[0]
-        first = hit[rays].argmax(axis=1)
-        seen[r[rays, first], c[rays, first]] = True
+        for start in range(0, angles.size, 64):
+            a = yaw + angles[start:start + 64]
+            c, r = truth.world_to_cell(x + np.cos(a)[:, None] * steps, y + np.sin(a)[:, None] * steps)
+            inside = truth.in_bounds(c, r)
+            hit = np.zeros(c.shape, dtype=bool)
+            hit[inside] = occupied[r[inside], c[inside]]
+            rays = np.nonzero(hit.any(axis=1))[0]
+            first = hit[rays].argmax(axis=1)
+            seen[r[rays, first], c[rays, first]] = True
     return seen
 
 

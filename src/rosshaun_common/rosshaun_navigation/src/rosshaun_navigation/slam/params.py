@@ -49,6 +49,7 @@ SPEC = {
     "occ_thresh": _p(0.25, "", 0.0, 1.0, "published cell is occupied when hits/visits exceeds this"),
     "matchThreshold": _p(0.0, "", 0.0, 1.0, "scan matcher: a cell is an obstacle to match against when hits/visits exceeds this (and it was hit matchMinimumHits times). Below occ_thresh on purpose: beams that end a little long or graze a wall count visits in its band of cells, unevenly along it, and matching against the thinned band bends the map (a straight fence seen by the 3sd scanner drifted 0.35 deg per scan at 0.25)"),
     "matchMinimumHits": _p(2, "", 1, None, "scan matcher: a cell is an obstacle to match against only after this many hits, so a single stray echo or one scan mapped at a wrong pose does not attract later scans"),
+    "occMinimumHits": _p(1, "", 1, None, "published map: a cell is occupied only after this many hits (and hits/visits above occ_thresh); 1 is gmapping's rule, 2 keeps single stray echoes and single misplaced endpoints out of the map"),
     "minimumMatchedBeams": _p(10, "", 0, None, "fewer endpoints near mapped obstacles than this: the scan is not matched, the particle follows odometry (open lawn)"),
     "seed": _p(0, "", 0, None, "random seed of the filter (reproducible runs)"),
 }
@@ -88,6 +89,7 @@ class SlamParams:
     occ_thresh: float = 0.25
     matchThreshold: float = 0.0
     matchMinimumHits: int = 2
+    occMinimumHits: int = 1
     minimumMatchedBeams: int = 10
     seed: int = 0
 

@@ -216,7 +216,7 @@ class GridSlam:
     def best_map(self, frame_id="map"):
         if not self.particles:
             return None
-        return self.best.map.to_occupancy(self.p.occ_thresh, frame_id)
+        return self.best.map.to_occupancy(self.p.occ_thresh, frame_id, self.p.occMinimumHits)
 
     def trajectory(self):
         """[(stamp, pose)] of the best particle for every processed scan, oldest first."""

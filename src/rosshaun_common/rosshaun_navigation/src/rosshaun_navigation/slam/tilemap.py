@@ -98,9 +98,10 @@ class TileMap:
             self._tiles[(tr0 + int(i), tc0 + int(j))] = tile
         window.hits, window.visits = new_hits, new_visits
 
-    def to_occupancy(self, occ_thresh=0.25, frame_id="map"):
-        """The explored area as an OccupancyMap: -1 never seen, 100 if hits/visits > occ_thresh,
-        else 0 (gmapping's rule). None while nothing has been scanned."""
+    def to_occupancy(self, occ_thresh=0.25, frame_id="map", min_hits=1):
+        """The explored area as an OccupancyMap: -1 never seen, 100 if hits/visits > occ_thresh
+        and the cell was hit at least ``min_hits`` times, else 0 (gmapping's rule with
+        ``min_hits`` 1). None while nothing has been scanned."""
         if not self._tiles:
             return None
         keys = np.array(list(self._tiles.keys()))
@@ -110,7 +111,7 @@ class TileMap:
         data = np.full(win.shape, UNKNOWN, dtype=np.int8)
         seen = win.visits > 0
         data[seen] = FREE
-        data[win.occupied(occ_thresh)] = OCCUPIED
+        data[win.occupied(occ_thresh) & (win.hits >= min_hits)] = OCCUPIED
         # Trim to the cells actually seen, so the published map is no larger than the explored area.
         rows = np.nonzero(seen.any(axis=1))[0]
         cols = np.nonzero(seen.any(axis=0))[0]
