@@ -15,3 +15,6 @@ srt: 0.03
 str: 0.004
 stt: 0.06
 ogain: 8.0
+# occMinimumHits 2: a cell is published occupied only after two hits, so single stray echoes
+# (grass, a droplet) and single misplaced endpoints stay out of the map amcl later matches against.
+occMinimumHits: 2
