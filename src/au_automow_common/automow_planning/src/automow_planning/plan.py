@@ -816,8 +816,9 @@ def _split_corners(points, kinds, threshold, fixed_yaw):
     corner of the lawn's edge the short hop between the two swings the disc out of the cut area
     (the blade interlock stops it for that moment); base_link stays within one cutter offset of
     the corner, inside the safety zone. A vertex with a transit on either side is not split:
-    the robot turns there once (see ``_to_waypoints``). Vertices in ``fixed_yaw`` (path index -> heading: it is
-    known) stay as they are. Returns the points, their kinds and ``fixed_yaw`` re-indexed."""
+    the robot turns there once (see ``_to_waypoints``). Vertices in ``fixed_yaw`` (path index
+    -> heading: it is known) stay as they are. Returns the points, their kinds and
+    ``fixed_yaw`` re-indexed."""
     out_pts, out_kinds = points[:1], kinds[:1]
     out_yaw = {0: fixed_yaw[0]} if 0 in fixed_yaw else {}
     for i in range(1, len(points)):
