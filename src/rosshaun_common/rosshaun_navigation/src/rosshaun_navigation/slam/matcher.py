@@ -34,7 +34,7 @@ class LikelihoodField:
     def __init__(self, window, resolution, occ_thresh, kernel_size, min_hits=1):
         self.resolution = resolution
         self.radius = (kernel_size + 0.5) * resolution
-        occupied = window.occupied(occ_thresh) & (window.hits >= min_hits)
+        occupied = window.occupied(occ_thresh, min_hits)
         self.has_obstacles = bool(occupied.any())
         pad = self._PAD
         dist = np.full((window.shape[0] + 2 * pad, window.shape[1] + 2 * pad), self.radius)

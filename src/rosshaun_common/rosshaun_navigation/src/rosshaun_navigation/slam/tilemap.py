@@ -30,8 +30,9 @@ class Window:
     def shape(self):
         return self.hits.shape
 
-    def occupied(self, threshold):
-        return (self.visits > 0) & (self.hits > threshold * self.visits)
+    def occupied(self, threshold, min_hits=1):
+        """Cells hit in more than ``threshold`` of their visits and at least ``min_hits`` times."""
+        return (self.visits > 0) & (self.hits > threshold * self.visits) & (self.hits >= min_hits)
 
 
 class TileMap:
@@ -111,7 +112,7 @@ class TileMap:
         data = np.full(win.shape, UNKNOWN, dtype=np.int8)
         seen = win.visits > 0
         data[seen] = FREE
-        data[win.occupied(occ_thresh) & (win.hits >= min_hits)] = OCCUPIED
+        data[win.occupied(occ_thresh, min_hits)] = OCCUPIED
         # Trim to the cells actually seen, so the published map is no larger than the explored area.
         rows = np.nonzero(seen.any(axis=1))[0]
         cols = np.nonzero(seen.any(axis=0))[0]
