@@ -1345,12 +1345,19 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         else:
             last = state
 
-    path, kinds, fixed_yaw = _split_corners(path, kinds, CORNER_SPLIT, fixed_yaw)
-    waypoints, path = _without_crowding(_to_waypoints(path, kinds, cutter, fixed_yaw), path)
+    waypoints, path = waypoints_along(path, kinds, cutter, fixed_yaw)
     return Plan(waypoints=waypoints, disc_path=path, domain=domain,
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
                 islands=len(islands), islands_skipped=islands_skipped, skipped_cells=skipped_cells,
                 skipped_laps=skipped_laps, ways_back=ways_back)
+
+
+def waypoints_along(path, kinds, cutter: Cutter, fixed_yaw=None):
+    """base_link waypoints for a disc path (points, the kind of the segment into each, known
+    headings by index): corners split into a stop to turn in place, crowded points dropped.
+    Returns (waypoints, the disc path point of each)."""
+    path, kinds, fixed_yaw = _split_corners(list(path), list(kinds), CORNER_SPLIT, fixed_yaw or {})
+    return _without_crowding(_to_waypoints(path, kinds, cutter, fixed_yaw), path)
 
 
 def plan_shortfall(plan: Plan) -> str:

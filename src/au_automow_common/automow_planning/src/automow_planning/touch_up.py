@@ -1,0 +1,315 @@
+"""The touch-up pass (no ROS): short passes over what the coverage map still shows uncut.
+
+After the planned mow the robot's own coverage map (``cutting_coverage``) has holes: strips
+between lanes where the localization jumped, stretches where the blade interlock stopped the
+blade (localization too uncertain, the disc swung out of the cut area), waypoints skipped.
+``plan_touch_up`` turns the uncut cells into patches and plans a pass, or a few parallel ones,
+along each patch's long axis, joined nearest-first by transits inside the mowing domain, so a
+second run over the lawn costs what is left, not the whole plan again.
+
+A patch narrower than the lane spacing gets one pass down its middle; a wider one gets passes a
+lane spacing apart. A pass whose line leaves the mowing domain (a strip along the cut area's
+edge, where the disc centre cannot go) is moved across, up to a disc radius, to the nearest
+line that lies in it. Patches the disc cannot reach at all are left out (see ``cuttable_area``
+in the coverage count).
+"""
+import math
+from dataclasses import dataclass
+from typing import List, Tuple
+
+import numpy as np
+from scipy import ndimage
+from shapely.geometry import LineString, Polygon, box
+
+from automow_maps.geometry import polygons_of, union
+from automow_planning.coverage import UNCUT
+from automow_planning.plan import (Cutter, Footprint, Plan, PlanError, PlannerParams, _BaseCheck,
+                                   _FallbackRouter, _u_turn, TransitRouter, mow_domain, read_ranged_params,
+                                   reachable_area, relevant_obstacles, transit_domain, turn_start_base, waypoints_along)
+from rosshaun_description.dimensions import load_dimensions
+
+SHIFT_STEP = 0.005   # [m] steps in which a pass outside the domain is moved across towards it
+MIN_PASS = 0.05      # [m] the shortest pass: a spot is driven over, not visited
+
+
+@dataclass(frozen=True)
+class TouchUpParams:
+    """The touch-up pass's parameters. ``from_params(get)`` reads and validates them."""
+
+    touch_up_passes: int = 1         # ~touch_up_passes: touch-up rounds after the plan (0: none)
+    touch_up_min_area: float = 0.01  # ~touch_up_min_area [m^2]: uncut patches smaller are left
+    touch_up_extend: float = 0.05    # ~touch_up_extend [m]: a pass runs on this far past its patch
+
+    _RANGES = {"touch_up_passes": (0, 10), "touch_up_min_area": (0.0, 100.0), "touch_up_extend": (0.0, 1.0)}
+
+    @classmethod
+    def from_params(cls, get):
+        return read_ranged_params(cls, get)
+
+
+@dataclass
+class Patch:
+    """One connected piece of uncut ground and the passes (disc centre segments) planned over it,
+    side by side across the patch, each driven the other way than the one before (a zigzag)."""
+
+    area: float                                   # [m^2]
+    passes: List[Tuple[Tuple[float, float], Tuple[float, float]]]
+    angle: float = 0.0                            # [rad] the passes' direction (the first one's)
+
+
+def uncut_patches(coverage_map, min_area: float) -> List[Polygon]:
+    """The connected uncut areas of a coverage map (``CoverageGrid.to_map``: 0 = uncut) at least
+    ``min_area`` large, as polygons in the map's frame (cells 8-connected)."""
+    uncut = np.asarray(coverage_map.data) == UNCUT
+    labels, n = ndimage.label(uncut, structure=np.ones((3, 3), dtype=bool))
+    if n == 0:
+        return []
+    res = coverage_map.resolution
+    ox, oy, yaw = coverage_map.origin
+    if abs(yaw) > 1e-9:
+        raise ValueError("uncut_patches: a rotated coverage map is not supported")
+    cell_area = res * res
+    # cell edges from one formula, so neighbouring cells' boxes share their edges exactly
+    xs = ox + np.arange(uncut.shape[1] + 1) * res
+    ys = oy + np.arange(uncut.shape[0] + 1) * res
+    sizes = ndimage.sum(uncut, labels, np.arange(1, n + 1)) * cell_area
+    patches = []
+    for index, found in enumerate(ndimage.find_objects(labels)):
+        if sizes[index] < min_area:
+            continue
+        rows, cols = found
+        mask = labels[rows, cols] == index + 1
+        boxes = []
+        for r in range(mask.shape[0]):
+            line = np.concatenate(([0], mask[r].astype(np.int8), [0]))
+            edges = np.flatnonzero(np.diff(line))
+            y0, y1 = ys[rows.start + r], ys[rows.start + r + 1]
+            for start, stop in zip(edges[::2], edges[1::2]):
+                boxes.append(box(xs[cols.start + start], y0, xs[cols.start + stop], y1))
+        patches.extend(polygons_of(union(boxes)))
+    return [p for p in patches if p.area >= min_area - 1e-9]
+
+
+def _long_axis(patch: Polygon) -> float:
+    """The direction [rad] of the longer side of the patch's minimum rotated rectangle."""
+    corners = list(patch.minimum_rotated_rectangle.exterior.coords)
+    if len(corners) < 4:
+        return 0.0
+    (x0, y0), (x1, y1), (x2, y2) = corners[:3]
+    if math.hypot(x1 - x0, y1 - y0) >= math.hypot(x2 - x1, y2 - y1):
+        return math.atan2(y1 - y0, x1 - x0)
+    return math.atan2(y2 - y1, x2 - x1)
+
+
+def patch_passes(patch: Polygon, domain, cutter: Cutter, spacing: float, extend: float):
+    """Disc-centre segments [(a, b)] in the map frame that together sweep ``patch``: parallel to
+    its long axis, ``spacing`` apart, centred on it, in order across it and in alternating
+    directions (a zigzag, the first along ``angle``); each clipped to ``domain`` (where the disc
+    centre may go), moved across by up to a disc radius where its line misses the domain.
+    Returns (passes, angle)."""
+    angle = _long_axis(patch)
+    c, s = math.cos(angle), math.sin(angle)
+
+    def to_local(x, y):
+        return c * x + s * y, -s * x + c * y
+
+    def to_map(u, v):
+        return c * u - s * v, s * u + c * v
+
+    local = Polygon([to_local(x, y) for x, y in patch.exterior.coords],
+                    [[to_local(x, y) for x, y in ring.coords] for ring in patch.interiors])
+    u0, v0, u1, v1 = local.bounds
+    n = max(1, int(math.ceil((v1 - v0) / spacing - 1e-9)))
+    centre = 0.5 * (v0 + v1)
+    passes = []
+    for k in range(n):
+        v = centre + (k - 0.5 * (n - 1)) * spacing
+        band = local.intersection(box(u0 - 1.0, v - cutter.radius, u1 + 1.0, v + cutter.radius))
+        if band.is_empty:
+            continue
+        a, _, b, _ = band.bounds
+        a, b = a - extend, b + extend
+        if b - a < MIN_PASS:
+            a, b = 0.5 * (a + b) - 0.5 * MIN_PASS, 0.5 * (a + b) + 0.5 * MIN_PASS
+        best = None
+        for j in range(int(cutter.radius / SHIFT_STEP) + 1):
+            for shift in ((0.0,) if j == 0 else (j * SHIFT_STEP, -j * SHIFT_STEP)):
+                line = LineString([to_map(a, v + shift), to_map(b, v + shift)])
+                pieces = [p for p in _lines_of(line.intersection(domain)) if p.length >= MIN_PASS]
+                if pieces:
+                    longest = max(pieces, key=lambda p: p.length)
+                    if best is None or longest.length > best.length + SHIFT_STEP:
+                        best = longest
+            if best is not None and best.length >= 0.5 * (b - a):
+                break
+        if best is not None:
+            (ax, ay), (bx, by) = best.coords[0], best.coords[-1]
+            passes.append(((ax, ay), (bx, by)) if len(passes) % 2 == 0 else ((bx, by), (ax, ay)))
+    return passes, angle
+
+
+def _lines_of(geom):
+    if geom.is_empty:
+        return []
+    if isinstance(geom, LineString):
+        return [geom]
+    return [g for g in getattr(geom, "geoms", []) if isinstance(g, LineString)]
+
+
+def plan_touch_up(zones_safety, zones_cut, coverage_map, cutter: Cutter, params: PlannerParams = PlannerParams(),
+                  touch_up: TouchUpParams = TouchUpParams(), obstacles=None, start=None,
+                  footprint: Footprint = None):
+    """The touch-up plan over ``coverage_map``'s uncut patches (same zones, obstacles and
+    parameters as ``plan_mow``), nearest patch first from ``start`` (disc centre), each patch's
+    passes joined by U-turns where they fit. Returns the Plan (``n_cells`` = patches driven,
+    ``n_lanes`` = their passes, ``skipped_cells`` = (patch, area) that the disc cannot reach or no
+    transit reaches) and the patches (a patch's part out of the disc's reach is a patch without
+    passes)."""
+    spacing = cutter.diameter - params.overlap
+    if spacing <= 0.0:
+        raise PlanError(f"~overlap ({params.overlap} m) must be below the cutter diameter ({cutter.diameter} m)")
+    if footprint is None:
+        footprint = Footprint.from_dimensions(load_dimensions())
+    reach = footprint.turn_radius + params.body_clearance + cutter.offset + 2 * params.transit_resolution + 0.1
+    obstacles = relevant_obstacles(obstacles, union([zones_safety, zones_cut]), reach)
+    domain = mow_domain(zones_safety, zones_cut, cutter, obstacles, footprint.turn_radius + params.body_clearance,
+                        params.tracking_margin)
+    reachable = reachable_area(domain, cutter)
+    patches = []
+    for index, polygon in enumerate(uncut_patches(coverage_map, touch_up.touch_up_min_area)):
+        parts = [part for part in polygons_of(polygon.intersection(reachable))
+                 if part.area >= 0.25 * touch_up.touch_up_min_area]
+        for part in parts:
+            passes, angle = patch_passes(part, domain, cutter, spacing, touch_up.touch_up_extend)
+            patches.append(Patch(part.area, passes, angle))
+        out_of_reach = polygon.area - sum(part.area for part in parts)
+        if out_of_reach > 0.25 * touch_up.touch_up_min_area:
+            patches.append(Patch(out_of_reach, []))
+
+    router = _FallbackRouter(TransitRouter(domain, params.transit_resolution),
+                             lambda: TransitRouter(transit_domain(zones_safety, cutter, obstacles, footprint,
+                                                                  params.body_clearance),
+                                                   params.transit_resolution))
+    base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(), params.body_clearance)
+    pending = {i: _zigzag_variants(patch, cutter, spacing, footprint, base_check)
+               for i, patch in enumerate(patches) if patch.passes}
+    path, kinds, fixed_yaw = [], [], {}
+    here = tuple(start) if start is not None else (patches[min(pending)].passes[0][0] if pending else None)
+    done = set()
+    for index, choice in _patch_order(pending, here):
+        passes, joins = pending[index][choice]
+        route = router.route(here, passes[0][0])
+        if route is None and not path:
+            route = [here, passes[0][0]]   # the robot stands outside the domain: move_base gets it in
+        if route is None:
+            continue
+        if not path:
+            path.append(tuple(route[0]))
+            kinds.append("transit")
+        for q in route[1:]:
+            path.append(tuple(q))
+            kinds.append("transit")
+        for k, (a, b) in enumerate(passes):
+            if k > 0:
+                turn = joins[k - 1]
+                if turn is not None:
+                    fixed_yaw[len(path) - 1] = math.atan2(passes[k - 1][1][1] - passes[k - 1][0][1],
+                                                          passes[k - 1][1][0] - passes[k - 1][0][0])
+                    for disc, yaw in turn:
+                        fixed_yaw[len(path)] = yaw
+                        path.append(tuple(disc))
+                        kinds.append("turn")
+                else:
+                    way = router.route(path[-1], a)
+                    if way is None:
+                        break
+                    for q in way[1:]:
+                        path.append(tuple(q))
+                        kinds.append("transit")
+            path.append(tuple(b))
+            kinds.append("lane")
+        here = path[-1]
+        done.add(index)
+    skipped = [(index, patch.area) for index, patch in enumerate(patches) if index not in done]
+    waypoints, path = waypoints_along(path, kinds, cutter, fixed_yaw) if path else ([], [])
+    plan = Plan(waypoints=waypoints, disc_path=path, domain=domain, lane_angle=0.0, spacing=spacing,
+                n_cells=len(done), n_lanes=sum(len(p.passes) for i, p in enumerate(patches) if i in done),
+                skipped_cells=sorted(skipped))
+    return plan, patches
+
+
+def _zigzag_variants(patch: Patch, cutter: Cutter, spacing: float, footprint: Footprint, base_check):
+    """The ways to drive a patch's passes: first to last or last to first, each pass turned round
+    or not (the zigzag kept), as [(passes [(a, b)], joins)], where joins[k] is the U-turn
+    [(disc, yaw)] from pass k's end into pass k + 1 (``plan._u_turn``: on without stopping) or
+    None where it does not fit (base_link out of the safety zone or the body's sweep too near an
+    obstacle): that join is a transit with turns in place."""
+    variants = []
+    for order in (patch.passes, patch.passes[::-1]):
+        for flipped in (False, True):
+            passes = [((b, a) if flipped else (a, b)) for a, b in order]
+            joins = [_u_turn_between(p, q, cutter, spacing, footprint, base_check) for p, q in zip(passes, passes[1:])]
+            variants.append((passes, joins))
+    return variants
+
+
+def _u_turn_between(first, second, cutter: Cutter, spacing: float, footprint: Footprint, base_check):
+    """The U-turn from the end of pass ``first`` into pass ``second`` (the neighbouring line, the
+    other way), or None if the lines are not a spacing apart or it does not fit."""
+    (ax, ay), (bx, by) = first
+    angle = math.atan2(by - ay, bx - ax)
+    c, s = math.cos(angle), math.sin(angle)
+
+    def to_local(p):
+        return c * p[0] + s * p[1], -s * p[0] + c * p[1]
+
+    def to_map(p):
+        return c * p[0] - s * p[1], s * p[0] + c * p[1]
+
+    end, nxt, nxt_end = to_local(first[1]), to_local(second[0]), to_local(second[1])
+    if nxt_end[0] >= nxt[0] or abs(abs(nxt[1] - end[1]) - spacing) > 0.25 * spacing:
+        return None   # not driven back, or not the neighbouring line
+    turn = _u_turn(end, nxt, 1.0, cutter)
+    bases = [to_map(base) for _, _, base in turn]
+    start_base = to_map(turn_start_base(end, 1.0, cutter))
+    if not all(base_check.sweep_ok(p, q, footprint) for p, q in zip([start_base] + bases[:-1], bases)):
+        return None
+    way = [(to_map(disc), yaw + angle) for disc, yaw, _ in turn]
+    way[-1] = (tuple(second[0]), way[-1][1])
+    return way
+
+
+def _patch_order(variants, start):
+    """The order to drive the patches in: [(patch index, variant index)], nearest way in first,
+    then improved by 2-opt (reversing a run of patches drives each of them the other way round)
+    on the straight distances from one patch's way out to the next one's way in."""
+    def entry(item):
+        return variants[item[0]][item[1]][0][0][0]
+
+    def exit_(item):
+        return variants[item[0]][item[1]][0][-1][1]
+
+    def reverse(item):
+        # variant 2 * r + f (r: passes last to first, f: each pass turned round) driven backwards
+        r, f = divmod(item[1], 2)
+        return item[0], 2 * (1 - r) + (1 - f)
+
+    order, here, left = [], start, set(variants)
+    while left:
+        item = min(((i, v) for i in left for v in range(len(variants[i]))), key=lambda iv: math.dist(here, entry(iv)))
+        order.append(item)
+        left.remove(item[0])
+        here = exit_(item)
+    improved = True
+    while improved and len(order) > 2:
+        improved = False
+        for i in range(len(order) - 1):
+            before = exit_(order[i - 1]) if i > 0 else start
+            for j in range(i + 1, len(order)):
+                after = entry(order[j + 1]) if j + 1 < len(order) else None
+                old = math.dist(before, entry(order[i])) + (math.dist(exit_(order[j]), after) if after else 0.0)
+                new = math.dist(before, exit_(order[j])) + (math.dist(entry(order[i]), after) if after else 0.0)
+                if new < old - 1e-6:
+                    order[i:j + 1] = [reverse(item) for item in reversed(order[i:j + 1])]
+                    improved = True
+    return order
