@@ -139,13 +139,14 @@ def position_rmse(estimates: Sequence[Tuple[float, Pose]], truth: PoseLog) -> Op
 
 def progress_line(phase: str, sim_time: float, wall_time: float, coverage: Optional[float],
                   progress: Optional[float], width: int = 30) -> str:
-    """``[mowing   |#########.........|  31 %] sim 1234 s  wall 301 s  coverage 28.4 %``"""
+    """``[mowing   |#########.........|  31 %] sim 1234 s  wall 301 s  robot's map 28.4 % cut``:
+    `coverage` is the robot's own (cutting_coverage's) share, not the ground truth's."""
     done = 0.0 if progress is None else min(max(progress, 0.0), 1.0)
     filled = int(round(done * width))
     bar = "#" * filled + "." * (width - filled)
-    cover = "  --  " if coverage is None else f"{100.0 * coverage:5.1f} %"
+    cover = "  --  " if coverage is None else f"{100.0 * coverage:5.1f} % cut"
     return (f"[{phase:<8}|{bar}|{100.0 * done:4.0f} %] sim {sim_time:6.0f} s  wall {wall_time:5.0f} s"
-            f"  coverage {cover}")
+            f"  robot's map {cover}")
 
 
 def write_report(out_dir: str, report: Dict, pictures: Dict[str, str]) -> Tuple[str, str]:
