@@ -37,3 +37,8 @@ recovery_alpha_fast: 0.0
 # every 2 s scan updates while driving (0.2-0.3 m/s moves 0.4-0.6 m per scan)
 update_min_d: 0.2
 update_min_a: 0.5236
+# A cloud split in two (after bumper contacts and back-offs beside a tree in demo session 5,
+# run 3) made amcl's heaviest-cluster estimate flip 5.15 m / 94.5 deg at weights 0.54 / 0.46, and
+# the robot stayed lost for the rest of the mow: the estimate now stays where odometry predicts the
+# robot until another cluster weighs three times as much.
+cluster_switch_ratio: 3.0

@@ -195,3 +195,28 @@ def test_kld_shrinks_a_converged_set_and_grows_a_spread_one():
     f.resample()
     assert tight < 300
     assert len(f.poses) == 3000
+
+
+def _split_cloud(f, near_weight, rng):
+    """Half the particles round (2, 2, 0), where the estimate was, half round (6, 3, 1.6)."""
+    n = 200
+    near = np.column_stack([2.0 + 0.02 * rng.standard_normal(n), 2.0 + 0.02 * rng.standard_normal(n),
+                            0.01 * rng.standard_normal(n)])
+    far = np.column_stack([6.0 + 0.02 * rng.standard_normal(n), 3.0 + 0.02 * rng.standard_normal(n),
+                           1.6 + 0.01 * rng.standard_normal(n)])
+    f.poses = np.vstack([near, far])
+    f.weights = np.concatenate([np.full(n, near_weight / n), np.full(n, (1.0 - near_weight) / n)])
+
+
+@pytest.mark.parametrize("ratio, near_weight, expected", [
+    (1.0, 0.46, (6.0, 3.0)),   # amcl: the heaviest cluster, 4.1 m away
+    (3.0, 0.46, (2.0, 2.0)),   # a near even split: stay where odometry predicts the robot
+    (3.0, 0.20, (6.0, 3.0)),   # the far cluster weighs four times as much: switch
+])
+def test_a_split_cloud_keeps_the_estimate_where_odometry_predicts_it(ratio, near_weight, expected):
+    f = make(cluster_switch_ratio=ratio)
+    f.init_gaussian((2.0, 2.0, 0.0), np.diag([1e-4, 1e-4, 1e-4]))
+    _split_cloud(f, near_weight, np.random.default_rng(1))
+    jump = f._update_estimate()
+    assert f.estimate.mean[:2] == pytest.approx(expected, abs=0.05)
+    assert (jump is not None) == (expected != (2.0, 2.0))

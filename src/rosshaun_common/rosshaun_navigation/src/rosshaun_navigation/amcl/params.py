@@ -62,6 +62,7 @@ PARAMETERS = {
     "seed": (-1, "seed of the random generator (-1: from the OS); the same seed repeats a run"),
     "pose_jump_threshold": (0.5, "m, an estimate jumping further than this (after odometry) is logged with its cause"),
     "pose_jump_threshold_a": (math.pi / 4.0, "rad, a heading jump larger than this is logged with its cause"),
+    "cluster_switch_ratio": (1.0, "the estimate stays with the cluster where odometry predicts the robot (within the pose jump thresholds) until another one weighs this many times more (1: the heaviest cluster, as amcl)"),
     "absolute_pose_timeout": (2.0, "s an absolute_pose fix is used for weighting and recovery seeding"),
     "absolute_pose_min_std": (0.05, "m, floor on the fix's position standard deviation"),
     "tf_publish_rate": (10.0, "Hz the last map->odom transform is re-published between updates, stamped now + "
@@ -118,6 +119,7 @@ class AmclParams:
     seed: int = PARAMETERS["seed"][0]
     pose_jump_threshold: float = PARAMETERS["pose_jump_threshold"][0]
     pose_jump_threshold_a: float = PARAMETERS["pose_jump_threshold_a"][0]
+    cluster_switch_ratio: float = PARAMETERS["cluster_switch_ratio"][0]
     absolute_pose_timeout: float = PARAMETERS["absolute_pose_timeout"][0]
     absolute_pose_min_std: float = PARAMETERS["absolute_pose_min_std"][0]
     laser_likelihood_temperature: float = PARAMETERS["laser_likelihood_temperature"][0]
@@ -156,6 +158,7 @@ class AmclParams:
             check(name, getattr(self, name) >= 0.0, "must be >= 0")
         check("pose_jump_threshold", self.pose_jump_threshold > 0.0, "must be > 0")
         check("pose_jump_threshold_a", self.pose_jump_threshold_a > 0.0, "must be > 0")
+        check("cluster_switch_ratio", self.cluster_switch_ratio >= 1.0, "must be >= 1")
         check("absolute_pose_timeout", self.absolute_pose_timeout > 0.0, "must be > 0")
         check("absolute_pose_min_std", self.absolute_pose_min_std > 0.0, "must be > 0")
         check("laser_likelihood_temperature", self.laser_likelihood_temperature >= 1.0, "must be >= 1")
