@@ -3,11 +3,12 @@ import math
 
 import numpy as np
 import pytest
+from scipy.ndimage import distance_transform_edt
 
 from rosshaun_navigation.slam import GridSlam, ParamError, SlamParams, TileMap
 from rosshaun_navigation.slam import effective_sample_size, low_variance_resample, normalized_weights
 from rosshaun_navigation.slam.geometry import compose, relative
-from rosshaun_navigation.slam.matcher import LikelihoodField
+from rosshaun_navigation.slam.matcher import LikelihoodField, cholesky3, clipped_distance, determinant3, inverse3
 from rosshaun_navigation.slam.rbpf import Particle
 from rosshaun_navigation.slam.scan import prepare_scan
 from rosshaun_navigation.slam.tilemap import TILE
@@ -305,3 +306,22 @@ def test_published_map_can_require_more_than_one_hit():
     strict = tm.to_occupancy(0.25, min_hits=SlamParams(occMinimumHits=2).occMinimumHits)
     assert not strict.occupied()[cell(strict, once)] and strict.occupied()[cell(strict, twice)]
     assert strict.data[cell(strict, once)] == 0  # seen, so free rather than unknown
+
+
+@pytest.mark.parametrize("kernel_size", [0, 1, 2, 3, 5])
+def test_clipped_distance_equals_the_clipped_distance_transform(kernel_size):
+    rng = np.random.default_rng(kernel_size)
+    for density in (0.002, 0.03, 0.3):
+        occupied = rng.random((41, 67)) < density
+        expected = np.minimum(distance_transform_edt(~occupied), kernel_size + 0.5)
+        np.testing.assert_allclose(clipped_distance(occupied, kernel_size), expected, atol=1e-12)
+
+
+def test_closed_form_3x3_algebra_matches_lapack():
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        a = rng.normal(size=(3, 3))
+        spd = a @ a.T + 0.1 * np.eye(3)
+        np.testing.assert_allclose(inverse3(a), np.linalg.inv(a), rtol=1e-9, atol=1e-9)
+        assert determinant3(a) == pytest.approx(np.linalg.det(a), rel=1e-9, abs=1e-12)
+        np.testing.assert_allclose(cholesky3(spd), np.linalg.cholesky(spd), rtol=1e-9, atol=1e-12)

@@ -1,7 +1,8 @@
 """Scan matching against one particle's map, and the improved proposal (Grisetti et al. 2007).
 
 The map around the scan is turned into a likelihood field: the distance from every cell to the
-nearest cell the matcher counts as an obstacle (a Euclidean distance transform), interpolated
+nearest cell the matcher counts as an obstacle (the Euclidean distance transform, computed from
+the few cell offsets inside the kernel: see ``clipped_distance``), interpolated
 bilinearly, clipped at the search kernel's radius ``(kernelSize + 0.5) * delta``. Obstacles for
 matching are cells hit at least matchMinimumHits times with hits/visits above matchThreshold: a
 wall's whole noisy band of cells, not the thinner published map (occ_thresh), whose band thins
@@ -28,6 +29,56 @@ _MOVES = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 
 _MAX_CLIMB_STEPS = 80  # bound on hill-climbing evaluations per particle
 
 
+_NEIGHBOURHOOD_MAX_KERNEL = 3  # kernels up to this size: minimum over shifted masks, beyond: a full EDT
+
+
+def clipped_distance(occupied, kernel_size):
+    """Distance [cells] from each cell centre to the nearest ``occupied`` one, clipped at
+    ``kernel_size + 0.5``; equal to the clipped Euclidean distance transform. Within a small
+    kernel only the few cell offsets shorter than the clip can matter, so the minimum over those
+    shifted masks costs a fraction of the EDT of the whole window (the matcher builds one field
+    per particle and scan)."""
+    radius = kernel_size + 0.5
+    if kernel_size > _NEIGHBOURHOOD_MAX_KERNEL:
+        return np.minimum(distance_transform_edt(~occupied), radius)
+    rows, cols = occupied.shape
+    dist = np.where(occupied, 0.0, radius)
+    k = int(kernel_size)
+    offsets = sorted(((dr * dr + dc * dc) ** 0.5, dr, dc) for dr in range(-k, k + 1) for dc in range(-k, k + 1)
+                     if 0 < dr * dr + dc * dc < radius * radius)
+    for length, dr, dc in offsets:
+        # cells whose neighbour at (dr, dc) is occupied are at most ``length`` away
+        target = dist[max(-dr, 0):rows - max(dr, 0), max(-dc, 0):cols - max(dc, 0)]
+        source = occupied[max(dr, 0):rows - max(-dr, 0), max(dc, 0):cols - max(-dc, 0)]
+        np.minimum(target, np.where(source, length, radius), out=target)
+    return dist
+
+
+def inverse3(m):
+    """Inverse of a 3x3 matrix by its adjugate (LAPACK's general solver costs far more for 3x3,
+    and the filter inverts two per particle and scan)."""
+    (a, b, c), (d, e, f), (g, h, i) = m.tolist()
+    adjugate = np.array([[e * i - f * h, c * h - b * i, b * f - c * e],
+                         [f * g - d * i, a * i - c * g, c * d - a * f],
+                         [d * h - e * g, b * g - a * h, a * e - b * d]])
+    return adjugate / (a * adjugate[0, 0] + b * adjugate[1, 0] + c * adjugate[2, 0])
+
+
+def determinant3(m):
+    (a, b, c), (d, e, f), (g, h, i) = m.tolist()
+    return a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+
+
+def cholesky3(m):
+    """Lower Cholesky factor of a symmetric positive definite 3x3 matrix."""
+    l00 = np.sqrt(m[0, 0])
+    l10, l20 = m[1, 0] / l00, m[2, 0] / l00
+    l11 = np.sqrt(m[1, 1] - l10 * l10)
+    l21 = (m[2, 1] - l20 * l10) / l11
+    l22 = np.sqrt(m[2, 2] - l20 * l20 - l21 * l21)
+    return np.array([[l00, 0.0, 0.0], [l10, l11, 0.0], [l20, l21, l22]])
+
+
 class LikelihoodField:
     _PAD = 2  # cells of clip distance around the window, so lookups need no bounds test
 
@@ -39,8 +90,7 @@ class LikelihoodField:
         pad = self._PAD
         dist = np.full((window.shape[0] + 2 * pad, window.shape[1] + 2 * pad), self.radius)
         if self.has_obstacles:
-            inner = distance_transform_edt(~occupied) * resolution
-            dist[pad:-pad, pad:-pad] = np.minimum(inner, self.radius)
+            dist[pad:-pad, pad:-pad] = clipped_distance(occupied, kernel_size) * resolution
         self.flat = dist.ravel()
         self.rows, self.cols = dist.shape
         # grid coordinate of a point: position / resolution - offset, cell centres at integers
@@ -159,18 +209,18 @@ class Matcher:
         Returns (mean, covariance, log of the integral of likelihood x motion density), the last
         the particle's weight factor."""
         scan_info = self.information(field, matched, points) / self.p.ogain
-        motion_info = np.linalg.inv(motion_cov)
+        motion_info = inverse3(motion_cov)
         offset = np.asarray(predicted, dtype=float) - matched
         offset[2] = wrap(offset[2])
         info = scan_info + motion_info
-        cov = np.linalg.inv(info)
+        cov = inverse3(info)
         cov = 0.5 * (cov + cov.T)
         mean = matched + cov @ (motion_info @ offset)
         mean[2] = wrap(mean[2])
         loglik = self.loglik(field, matched[None], points)[0] / self.p.ogain
         # integral of exp(-q/2 (x-m)' I (x-m)) N(x; p, S) dx with (S + I^-1)^-1 = P - P cov P
         mahalanobis = offset @ (motion_info - motion_info @ cov @ motion_info) @ offset
-        _, logdet = np.linalg.slogdet(motion_cov @ info)
+        logdet = np.log(determinant3(motion_cov)) + np.log(determinant3(info))
         return mean, cov, loglik - 0.5 * mahalanobis - 0.5 * logdet
 
 

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .geometry import compose, inverse, relative, transform_points, wrap
-from .matcher import Matcher, MotionModel
+from .matcher import Matcher, MotionModel, cholesky3
 from .params import SlamParams
 from .scan import prepare_scan
 from .tilemap import TileMap
@@ -145,7 +145,7 @@ class GridSlam:
                 continue
             mean, cov, log_eta = self.matcher.fused_proposal(field, matched, scan.match_points, predicted,
                                                               self.motion.covariance(previous, odometry))
-            chol = np.linalg.cholesky(cov + np.diag([1e-12, 1e-12, 1e-14]))
+            chol = cholesky3(cov + np.diag([1e-12, 1e-12, 1e-14]))
             pose = mean + chol @ self.rng.standard_normal(3)
             pose[2] = wrap(pose[2])
             particle.pose = pose
