@@ -15,7 +15,7 @@ class SimulatorParams:
     real_time_factor: float = 1.0        # sim seconds per wall second (1 for rviz, 10+ headless)
     seed: int = 0                        # seeds every random part of the simulation
     physics_dt: float = 0.01             # physics step [s sim]
-    clock_step: float = 0.01             # sim time between /clock messages [s]
+    clock_step: float = 0.02             # sim time between /clock messages [s] (README: why not finer)
     ground_truth_rate: float = 50.0      # /ground_truth/odom and sim/bumper rate [Hz sim]
     coverage_period: float = 1.0         # sim/grass_coverage period [s sim]
     noise: bool = True                   # drive error model on (false: ideal kinematics)
