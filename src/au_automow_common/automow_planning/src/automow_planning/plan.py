@@ -1142,11 +1142,11 @@ def _way_back(path, p, router):
     return None, None
 
 
-def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = PlannerParams(),
-             obstacles=None, start=None, footprint: Footprint = None):
-    """The full plan from the safety zone and cut area (shapely areas), optional obstacle
-    polygons (e.g. ``obstacles_from_map``), the robot's start (disc centre; default: anywhere)
-    and its footprint (default: rosshaun_description's)."""
+def planning_ground(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles=None,
+                    footprint: Footprint = None):
+    """What every plan over these zones starts from: (lane spacing, footprint (default:
+    rosshaun_description's), the obstacles near enough to matter, the mowing domain, the transit
+    router in it)."""
     spacing = cutter.diameter - params.overlap
     if spacing <= 0.0:
         raise PlanError(f"~overlap ({params.overlap} m) must be below the cutter diameter ({cutter.diameter} m)")
@@ -1160,6 +1160,16 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
                              lambda: TransitRouter(transit_domain(zones_safety, cutter, obstacles, footprint,
                                                                   params.body_clearance),
                                                    params.transit_resolution))
+    return spacing, footprint, obstacles, domain, router
+
+
+def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = PlannerParams(),
+             obstacles=None, start=None, footprint: Footprint = None):
+    """The full plan from the safety zone and cut area (shapely areas), optional obstacle
+    polygons (e.g. ``obstacles_from_map``), the robot's start (disc centre; default: anywhere)
+    and its footprint (default: rosshaun_description's)."""
+    spacing, footprint, obstacles, domain, router = planning_ground(zones_safety, zones_cut, cutter, params,
+                                                                    obstacles, footprint)
     rings, lapped = perimeter_laps(domain, spacing, params.perimeter_laps, params.simplify_tolerance)
     # Lanes lie a spacing inside the last lap and end half a spacing plus the disc's lead short
     # of it, so that base_link's U-turns between them stay inside it (the disc swings out

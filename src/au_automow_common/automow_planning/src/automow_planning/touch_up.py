@@ -23,10 +23,8 @@ from shapely.geometry import LineString, Polygon, box
 
 from automow_maps.geometry import polygons_of, union
 from automow_planning.coverage import UNCUT
-from automow_planning.plan import (Cutter, Footprint, Plan, PlanError, PlannerParams, _BaseCheck,
-                                   _FallbackRouter, _u_turn, TransitRouter, mow_domain, read_ranged_params,
-                                   reachable_area, relevant_obstacles, transit_domain, turn_start_base, waypoints_along)
-from rosshaun_description.dimensions import load_dimensions
+from automow_planning.plan import (Cutter, Footprint, Plan, PlannerParams, _BaseCheck, _u_turn, planning_ground,
+                                   read_ranged_params, reachable_area, turn_start_base, waypoints_along)
 
 SHIFT_STEP = 0.005   # [m] steps in which a pass outside the domain is moved across towards it
 MIN_PASS = 0.05      # [m] the shortest pass: a spot is driven over, not visited
@@ -165,15 +163,8 @@ def plan_touch_up(zones_safety, zones_cut, coverage_map, cutter: Cutter, params:
     ``n_lanes`` = their passes, ``skipped_cells`` = (patch, area) that the disc cannot reach or no
     transit reaches) and the patches (a patch's part out of the disc's reach is a patch without
     passes)."""
-    spacing = cutter.diameter - params.overlap
-    if spacing <= 0.0:
-        raise PlanError(f"~overlap ({params.overlap} m) must be below the cutter diameter ({cutter.diameter} m)")
-    if footprint is None:
-        footprint = Footprint.from_dimensions(load_dimensions())
-    reach = footprint.turn_radius + params.body_clearance + cutter.offset + 2 * params.transit_resolution + 0.1
-    obstacles = relevant_obstacles(obstacles, union([zones_safety, zones_cut]), reach)
-    domain = mow_domain(zones_safety, zones_cut, cutter, obstacles, footprint.turn_radius + params.body_clearance,
-                        params.tracking_margin)
+    spacing, footprint, obstacles, domain, router = planning_ground(zones_safety, zones_cut, cutter, params,
+                                                                    obstacles, footprint)
     reachable = reachable_area(domain, cutter)
     patches = []
     for index, polygon in enumerate(uncut_patches(coverage_map, touch_up.touch_up_min_area)):
@@ -186,10 +177,6 @@ def plan_touch_up(zones_safety, zones_cut, coverage_map, cutter: Cutter, params:
         if out_of_reach > 0.25 * touch_up.touch_up_min_area:
             patches.append(Patch(out_of_reach, []))
 
-    router = _FallbackRouter(TransitRouter(domain, params.transit_resolution),
-                             lambda: TransitRouter(transit_domain(zones_safety, cutter, obstacles, footprint,
-                                                                  params.body_clearance),
-                                                   params.transit_resolution))
     base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(), params.body_clearance)
     pending = {i: _zigzag_variants(patch, cutter, spacing, footprint, base_check)
                for i, patch in enumerate(patches) if patch.passes}
