@@ -18,13 +18,14 @@ from dataclasses import dataclass
 from typing import List, Tuple
 
 import numpy as np
-from scipy import ndimage
 from shapely.geometry import LineString, Polygon, box
 
-from automow_maps.geometry import polygons_of, union
+from automow_maps.geometry import polygons_of
 from automow_planning.coverage import UNCUT
-from automow_planning.plan import (Cutter, Footprint, Plan, PlannerParams, _BaseCheck, _u_turn, planning_ground,
-                                   read_ranged_params, reachable_area, turn_start_base, waypoints_along)
+from automow_planning.plan import (Cutter, Footprint, Plan, PlannerParams, _BaseCheck, _u_turn, obstacles_from_map,
+                                   planning_ground, read_ranged_params, reachable_area, turn_start_base,
+                                   waypoints_along)
+from rosshaun_navigation.occupancy import FREE, OCCUPIED
 
 SHIFT_STEP = 0.005   # [m] steps in which a pass outside the domain is moved across towards it
 MIN_PASS = 0.05      # [m] the shortest pass: a spot is driven over, not visited
@@ -57,35 +58,11 @@ class Patch:
 
 def uncut_patches(coverage_map, min_area: float) -> List[Polygon]:
     """The connected uncut areas of a coverage map (``CoverageGrid.to_map``: 0 = uncut) at least
-    ``min_area`` large, as polygons in the map's frame (cells 8-connected)."""
-    uncut = np.asarray(coverage_map.data) == UNCUT
-    labels, n = ndimage.label(uncut, structure=np.ones((3, 3), dtype=bool))
-    if n == 0:
-        return []
-    res = coverage_map.resolution
-    ox, oy, yaw = coverage_map.origin
-    if abs(yaw) > 1e-9:
-        raise ValueError("uncut_patches: a rotated coverage map is not supported")
-    cell_area = res * res
-    # cell edges from one formula, so neighbouring cells' boxes share their edges exactly
-    xs = ox + np.arange(uncut.shape[1] + 1) * res
-    ys = oy + np.arange(uncut.shape[0] + 1) * res
-    sizes = ndimage.sum(uncut, labels, np.arange(1, n + 1)) * cell_area
-    patches = []
-    for index, found in enumerate(ndimage.find_objects(labels)):
-        if sizes[index] < min_area:
-            continue
-        rows, cols = found
-        mask = labels[rows, cols] == index + 1
-        boxes = []
-        for r in range(mask.shape[0]):
-            line = np.concatenate(([0], mask[r].astype(np.int8), [0]))
-            edges = np.flatnonzero(np.diff(line))
-            y0, y1 = ys[rows.start + r], ys[rows.start + r + 1]
-            for start, stop in zip(edges[::2], edges[1::2]):
-                boxes.append(box(xs[cols.start + start], y0, xs[cols.start + stop], y1))
-        patches.extend(polygons_of(union(boxes)))
-    return [p for p in patches if p.area >= min_area - 1e-9]
+    ``min_area`` large, as polygons in the map's frame (the cells' union, as ``obstacles_from_map``
+    makes it of occupied ones)."""
+    uncut = coverage_map.copy()
+    uncut.data = np.where(np.asarray(coverage_map.data) == UNCUT, OCCUPIED, FREE).astype(np.int8)
+    return [p for p in polygons_of(obstacles_from_map(uncut, OCCUPIED)) if p.area >= min_area - 1e-9]
 
 
 def _long_axis(patch: Polygon) -> float:

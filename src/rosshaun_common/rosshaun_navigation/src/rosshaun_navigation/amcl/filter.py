@@ -281,10 +281,16 @@ class AugmentedMcl:
 
     # --- estimate -------------------------------------------------------------------------
 
-    def _is_near(self, cluster, predicted):
-        d = math.hypot(cluster.mean[0] - predicted[0], cluster.mean[1] - predicted[1])
-        return (d <= self.params.pose_jump_threshold
-                and abs(float(angle_diff(cluster.mean[2], predicted[2]))) <= self.params.pose_jump_threshold_a)
+    @staticmethod
+    def _offset(pose, predicted):
+        """(distance [m], |heading difference| [rad]) of ``pose`` from the predicted one."""
+        return (math.hypot(pose[0] - predicted[0], pose[1] - predicted[1]),
+                abs(float(angle_diff(pose[2], predicted[2]))))
+
+    def _is_near(self, pose, predicted):
+        """Within the pose jump thresholds of the pose odometry predicts."""
+        distance, angle = self._offset(pose, predicted)
+        return distance <= self.params.pose_jump_threshold and angle <= self.params.pose_jump_threshold_a
 
     def _update_estimate(self, report=None):
         previous, previous_odom = self.estimate, self._estimate_odom
@@ -300,18 +306,16 @@ class AugmentedMcl:
         predicted = previous.mean
         if previous_odom is not None and self.odom is not None:
             predicted = compose(previous.mean, relative(previous_odom, self.odom))
-        if len(self.all_clusters) > 1 and self.params.cluster_switch_ratio > 1.0 and not self._is_near(self.estimate, predicted):
+        if len(self.all_clusters) > 1 and self.params.cluster_switch_ratio > 1.0 and not self._is_near(self.estimate.mean, predicted):
             # a cloud split in two (a turn on the spot smeared the scan, the bumper pushed the
             # robot): stay with the cluster where odometry puts the robot unless the other one
             # is clearly heavier, rather than flip to a far one at 0.54 / 0.46
-            near = [c for c in self.all_clusters if self._is_near(c, predicted)]
+            near = [c for c in self.all_clusters if self._is_near(c.mean, predicted)]
             if near and self.estimate.weight < self.params.cluster_switch_ratio * near[0].weight:
                 self.estimate = near[0]
-        new = self.estimate.mean
-        distance = math.hypot(new[0] - predicted[0], new[1] - predicted[1])
-        angle = abs(float(angle_diff(new[2], predicted[2])))
-        if distance <= self.params.pose_jump_threshold and angle <= self.params.pose_jump_threshold_a:
+        if self._is_near(self.estimate.mean, predicted):
             return None
+        distance, angle = self._offset(self.estimate.mean, predicted)
         if len(self.all_clusters) > 1:
             causes.append(f"{len(self.all_clusters)} competing clusters "
                           f"(weights {', '.join(f'{c.weight:.2f}' for c in self.all_clusters[:3])})")
