@@ -52,6 +52,10 @@ class CoverageGrid:
         near = np.hypot(px - (x0 + t * dx), py - (y0 + t * dy)) <= r
         self.cut[r0:r1, c0:c1] |= near
 
+    def cells_in(self, area) -> np.ndarray:
+        """A mask of the cells whose centres lie in ``area`` (a shapely area)."""
+        return contains_points(area, self._cx, self._cy)
+
     def covered_fraction(self) -> float:
         total = int(self.in_cut_area.sum())
         return float((self.cut & self.in_cut_area).sum()) / total if total else 0.0

@@ -9,7 +9,7 @@ moves map-frame geometry (the recorded perimeter, the cut area, amcl's poses) in
 it can be compared with the ground truth.
 
 * ``TrueCoverage`` - the blade disc swept along the true pose while the Mega reports the blade
-  relay closed in MOW, over a cut area (world frame);
+  relay closed in MOW, over a cut area (world frame), judged over its cuttable part;
 * ``PoseLog`` - stamped poses, interpolated at other stamps (for amcl's error and the map's ATE);
 * ``progress_line`` - the console's one-line progress bar;
 * ``write_report`` - ``report.json`` and ``report.md``, written atomically.
@@ -69,11 +69,15 @@ class WorldFrame:
 
 
 class TrueCoverage:
-    """Where the blade really cut: the disc along the true pose while the relay is closed in MOW."""
+    """Where the blade really cut: the disc along the true pose while the relay is closed in MOW,
+    judged over ``judged`` (default: the whole cut area; the demo passes the cut area's cuttable
+    part, without the trunks and the ring round them no blade reaches)."""
 
-    def __init__(self, cut_area_world, cutter: Cutter, resolution: float = 0.05):
+    def __init__(self, cut_area_world, cutter: Cutter, resolution: float = 0.05, judged=None):
         self.cutter = cutter
         self.grid = CoverageGrid(cut_area_world, cutter.radius, resolution)
+        self.judged = (self.grid.in_cut_area if judged is None
+                       else self.grid.in_cut_area & self.grid.cells_in(judged))
         self.blade_on = False
         self._last_disc = None
 
@@ -89,7 +93,17 @@ class TrueCoverage:
         self._last_disc = disc if self.blade_on else None
 
     def covered_fraction(self) -> float:
+        """The cut share of the judged ground."""
+        total = int(self.judged.sum())
+        return float((self.grid.cut & self.judged).sum()) / total if total else 0.0
+
+    def cut_area_fraction(self) -> float:
+        """The cut share of the whole cut area."""
         return self.grid.covered_fraction()
+
+    def judged_area(self) -> float:
+        """[m^2] the judged ground."""
+        return float(self.judged.sum()) * self.grid.grid.resolution ** 2
 
 
 class PoseLog:

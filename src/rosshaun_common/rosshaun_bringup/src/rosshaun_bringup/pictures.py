@@ -96,11 +96,16 @@ def draw_driven_path(path, grid, frame, cut_area_world, true_xy, estimated_xy):
     return _save(fig, path)
 
 
-def draw_coverage(path, coverage_grid, cut_area_world, lawn_world, fraction):
-    fig, ax = _figure(f"Ground-truth coverage of the cut area: {100.0 * fraction:.1f} %")
+def draw_coverage(path, coverage_grid, cut_area_world, lawn_world, fraction, judged=None):
+    """Cut (green) and missed (red) cells of the cut area; with the ``judged`` cell mask, the
+    cells outside it (no blade reaches them) yellow."""
+    fig, ax = _figure(f"Ground-truth coverage of the cut area: {100.0 * fraction:.1f} %"
+                      + (" of its cuttable part" if judged is not None else ""))
     grid = coverage_grid.grid
     shade = np.full(coverage_grid.cut.shape, np.nan)
     shade[coverage_grid.in_cut_area] = 0.0  # missed
+    if judged is not None:
+        shade[coverage_grid.in_cut_area & ~judged] = 0.5  # out of every blade's reach
     shade[coverage_grid.cut] = 1.0  # cut
     ox, oy, _ = grid.origin
     extent = (ox, ox + grid.width * grid.resolution, oy, oy + grid.height * grid.resolution)

@@ -70,6 +70,21 @@ def test_true_coverage_counts_only_while_the_blade_is_on(monkeypatch):
     assert 0.45 < coverage.covered_fraction() < 0.56
 
 
+def test_true_coverage_judges_only_the_cuttable_ground(monkeypatch):
+    import rosshaun_bringup.demo as demo
+
+    monkeypatch.setattr(demo, "disc_centre", lambda pose, cutter: pose[:2])
+    cut_area = Polygon([(0, 0), (4, 0), (4, 0.4), (0, 0.4)])
+    trunk_side = Polygon([(3, 0), (4, 0), (4, 0.4), (3, 0.4)])  # where no blade reaches
+    coverage = TrueCoverage(cut_area, _Cutter(), judged=cut_area.difference(trunk_side))
+    coverage.set_blade(True)
+    coverage.add_true_pose((0.0, 0.2, 0.0))
+    coverage.add_true_pose((3.0, 0.2, 0.0))
+    assert coverage.covered_fraction() > 0.95
+    assert 0.7 < coverage.cut_area_fraction() < 0.8
+    assert abs(coverage.judged_area() - 1.2) < 0.05
+
+
 def test_progress_line_is_one_bounded_line():
     line = progress_line("mowing", 1234.0, 301.0, 0.284, 0.31, width=10)
     assert "\n" not in line and "mowing" in line and "28.4 %" in line and "###" in line
