@@ -11,6 +11,9 @@ path_planner:
   goal_timeout: 30.0          # [s] plus goal_timeout_per_metre of the distance
   goal_timeout_per_metre: 10.0
   retries: 1
+  # Two touch-up rounds: the second goes over what the first left (demo session 6: one round
+  # ended at 87.7 % of the cut area in the robot's own map, 3.2 m^2 of it out of reach).
+  touch_up_passes: 2
 cutter_control:
   # [m^2]; 0.04 (0.2 m std) switched the blade off for 16 % of the demo's mow in the open lawn,
   # where amcl's cloud is wide (its true error was 0.23-0.31 m RMSE throughout). The cut area lies
