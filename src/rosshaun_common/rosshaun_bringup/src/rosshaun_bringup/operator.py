@@ -48,9 +48,10 @@ def start_at_nearest(track: List[Point], position: Point) -> List[Point]:
 
 @dataclass(frozen=True)
 class DriveParams:
-    # The thesis: slow driving maps best. bench/slam's garden route (seeds 0, 1) driven at
-    # 0.1 m/s and 0.15 rad/s instead of 0.2 and 0.3: SLAM's ATE 0.149 / 0.076 -> 0.093 / 0.048 m,
-    # occupied-cell recall 0.57 / 0.53 -> 0.67 / 0.71, the trees' trunks mapped (2-4 -> 6-9 cells).
+    # The thesis: slow driving maps best. bench/slam's garden route (seeds 0-3) driven at
+    # 0.1 m/s and 0.15 rad/s instead of 0.2 and 0.3: SLAM's ATE 0.108 -> 0.078 m (mean; per seed
+    # 0.149 / 0.076 / 0.101 / 0.107 -> 0.093 / 0.048 / 0.097 / 0.075), occupied-cell recall
+    # 0.53 -> 0.59, more of the trees' trunks in the map (the apple tree's 2 -> 4-7 cells).
     speed: float = 0.1               # m/s on straights
     turn_rate: float = 0.15          # rad/s when turning on the spot (fast turns smear the map)
     heading_tolerance: float = 0.15  # rad: turn on the spot above this heading error
