@@ -27,7 +27,11 @@ from shapely.prepared import prep
 from .plan import Cutter, read_ranged_params
 
 LOOKAHEAD_SAMPLES = 3  # points checked along the predicted arc (a turn can swing out and back)
-STANDSTILL = 0.05      # [m/s] slower than this, the robot may be about to turn in place
+# [m/s] slower than this, the robot may be about to turn in place: braking at move_base's
+# acc_lim_x (0.5 m/s^2) it stops within the look-ahead (0.2 s) and may turn before the next
+# decision reaches the relay (0.05 m/s let the blade run for the first 0.06 s of a turn in
+# place at a lap's start on the cut area's edge in the coverage bench)
+STANDSTILL = 0.1
 RUN = 2   # rosshaun_msgs/ControllerState.RUN
 MOW = 3   # rosshaun_msgs/ControllerState.MOW
 

@@ -166,6 +166,7 @@ class Plan:
     skipped_cells: List[Tuple[int, float]] = field(default_factory=list)  # (cell, lane area [m^2]) no way reached
     skipped_laps: int = 0                  # lap rings no way reached
     ways_back: List[float] = field(default_factory=list)  # [m] each way back out of a dead end
+    fill_passes: int = 0                   # passes over gaps the plan's swaths left (see _gap_fill)
 
     @property
     def skipped_area(self) -> float:
@@ -281,6 +282,7 @@ class IslandLap:
     with the robot's heading at the ring's points."""
 
     options: List[Tuple[List[Tuple[float, float]], dict]]   # (disc points, {disc point: yaw})
+    enclosed: object = None   # an island's outermost ring, if whole: the area inside its disc path
 
 
 class _BaseCheck:
@@ -360,7 +362,8 @@ def island_laps(obstacles, domain, safety, cutter: Cutter, footprint: Footprint,
                                                   leads)] if tour is not None]
                          for run in _true_runs(ok) if len(run) * step >= MIN_ARC]
             found = [options for options in found if options]
-            laps.extend(IslandLap(options) for options in found)
+            enclosed = Polygon(_discs(ring, tangents, cutter)) if ok.all() and k == n_rings - 1 else None
+            laps.extend(IslandLap(options, enclosed) for options in found)
             if not found and k == 0:
                 skipped += 1
     return laps, skipped
@@ -569,24 +572,33 @@ def _polyline_length(pts):
     return float(np.hypot(*np.diff(pts, axis=0).T).sum()) if len(pts) > 1 else 0.0
 
 
-def angle_cost(area, angle, spacing, turn_cost):
+def angle_cost(area, angle, spacing, turn_cost, bridge_area=None):
     """Estimated cost of mowing ``area`` with lanes along ``angle``: driving (lanes, turns, straight
-    hops between cells) plus ``turn_cost`` per lane end."""
-    cells = decompose(lanes(area, angle, spacing))
-    cost = 0.0
-    n_lanes = 0
-    last = None
-    for cell in cells:
-        pts = _zigzag(cell, False, False)
-        cost += _polyline_length(pts)
-        if last is not None:
-            cost += math.hypot(pts[0][0] - last[0], pts[0][1] - last[1])
-        last = pts[-1]
-        n_lanes += len(cell)
+    hops from each cell to the nearest cell not yet mown, each cell in the variant that starts
+    nearest) plus ``turn_cost`` per lane end; lines joined across gaps inside ``bridge_area``
+    (see ``_bridged``) as the plan joins them. (The cells in the order the decomposition found
+    them made the hops a matter of chance: 33 to 88 m for lane directions 5 degrees apart.)"""
+    lines = lanes(area, angle, spacing)
+    if bridge_area is not None:
+        lines = _bridged(lines, bridge_area, angle)
+    cells = decompose(lines)
+    if not cells:
+        return 0.0
+    variants = [[_zigzag(cell, rev, right) for rev in (False, True) for right in (False, True)] for cell in cells]
+    cost = sum(_polyline_length(v[0]) for v in variants)
+    n_lanes = sum(len(cell) for cell in cells)
+    left = set(range(1, len(cells)))
+    last = variants[0][0][-1]
+    while left:
+        hop, ci, vi = min((math.hypot(v[0][0] - last[0], v[0][1] - last[1]), ci, vi)
+                          for ci in left for vi, v in enumerate(variants[ci]))
+        cost += hop
+        last = variants[ci][vi][-1]
+        left.discard(ci)
     return cost + turn_cost * 2 * n_lanes
 
 
-def choose_angle(area, spacing, step_deg, turn_cost):
+def choose_angle(area, spacing, step_deg, turn_cost, bridge_area=None):
     """The lane direction in [0, pi) with the least ``angle_cost``; the area's edge directions are
     tried too, as lanes parallel to a long edge usually win."""
     candidates = set(np.round(np.arange(0.0, 180.0, step_deg), 6).tolist())
@@ -596,7 +608,7 @@ def choose_angle(area, spacing, step_deg, turn_cost):
         lengths = np.hypot(d[:, 0], d[:, 1])
         for i in np.argsort(lengths)[::-1][:4]:
             candidates.add(round(math.degrees(math.atan2(d[i, 1], d[i, 0])) % 180.0, 6))
-    best = min(sorted(candidates), key=lambda deg: angle_cost(area, math.radians(deg), spacing, turn_cost))
+    best = min(sorted(candidates), key=lambda deg: angle_cost(area, math.radians(deg), spacing, turn_cost, bridge_area))
     return math.radians(best)
 
 
@@ -1025,7 +1037,7 @@ def _ring_starts(ring, n=4):
     return starts
 
 
-def _insert_extras(sequence, extras, here, entries, exits, join_costs, router, transit_extra):
+def _insert_extras(sequence, extras, here, entries, exits, join_costs, router, transit_extra, variants=4):
     """``sequence`` ([("cell", state)], joined as ``join_costs`` says) with every item of
     ``extras`` (each a list of options: (disc points, yaws)) inserted, one at a time, where it
     adds the least: estimated transits (plus ``transit_extra`` each) into and out of it, minus
@@ -1066,7 +1078,79 @@ def _insert_extras(sequence, extras, here, entries, exits, join_costs, router, t
         _, pos, j, i = best
         seq.insert(pos, ("extra", None, j))
         left.discard(i)
-    return [("cell", s) if kind == "cell" else ("extra", options[j][1]) for kind, s, j in seq]
+    # Then the whole sequence (cells and extras) improved together: an item moved elsewhere or
+    # a run of items reversed, each cell's variant and each extra's option re-chosen.
+    ways = {}   # item -> (cost rows it may be left by, matching columns it may be entered by)
+    for c in {s // variants for kind, s, _ in seq if kind == "cell"}:
+        states = list(range(c * variants, (c + 1) * variants))
+        ways[("cell", c)] = ([1 + t for t in states], states)
+    for i in range(len(extras)):
+        js = [j for j, (owner, _) in enumerate(options) if owner == i]
+        ways[("extra", i)] = ([1 + n_c + j for j in js], [n_c + j for j in js])
+    items = [("cell", s // variants) if kind == "cell" else ("extra", options[j][0]) for kind, s, j in seq]
+    picked = _improve_sequence(items, ways, cost)
+    out = []
+    for (kind, _), col in picked:
+        out.append(("cell", col) if kind == "cell" else ("extra", options[col - n_c][1]))
+    return out
+
+
+def _sequence_cost(items, ways, cost):
+    """The least cost of mowing ``items`` in this order from row 0 of ``cost`` (each item
+    entered at one of its columns and left by the matching row, ``ways[item]`` = (rows,
+    columns)) and the column chosen for each item."""
+    rows, cols = ways[items[0]]
+    total = cost[0, cols]
+    back = []
+    for item in items[1:]:
+        next_rows, next_cols = ways[item]
+        through = total[:, None] + cost[np.ix_(rows, next_cols)]
+        back.append(np.argmin(through, axis=0))
+        total = through[back[-1], np.arange(len(next_cols))]
+        rows, cols = next_rows, next_cols
+    k = int(np.argmin(total))
+    chosen = [k]
+    for arg in reversed(back):
+        k = int(arg[k])
+        chosen.append(k)
+    chosen.reverse()
+    return float(total.min()), [(item, ways[item][1][k]) for item, k in zip(items, chosen)]
+
+
+def _improve_sequence(items, ways, cost, max_rounds=200):
+    """Local search over the order of ``items`` (see ``_sequence_cost``): move one item to
+    another place or reverse a run, take the first change that lowers the total, until none
+    does; returns [(item, column)]."""
+    items = list(items)
+    best, picked = _sequence_cost(items, ways, cost)
+    n = len(items)
+    for _ in range(max_rounds):
+        improved = False
+        for i in range(n):
+            rest = items[:i] + items[i + 1:]
+            for j in range(n):
+                if j == i:
+                    continue
+                candidate = rest[:j] + [items[i]] + rest[j:]
+                value, chosen = _sequence_cost(candidate, ways, cost)
+                if value < best - 1e-9:
+                    best, picked, items, improved = value, chosen, candidate, True
+                    break
+            if improved:
+                break
+        if not improved:
+            for i in range(n):
+                for j in range(i + 1, n):
+                    candidate = items[:i] + items[i:j + 1][::-1] + items[j + 1:]
+                    value, chosen = _sequence_cost(candidate, ways, cost)
+                    if value < best - 1e-9:
+                        best, picked, items, improved = value, chosen, candidate, True
+                        break
+                if improved:
+                    break
+        if not improved:
+            break
+    return picked
 
 
 def order_cells(start_costs, join_costs, variants=4, exact_limit=11):
@@ -1086,14 +1170,7 @@ def order_cells(start_costs, join_costs, variants=4, exact_limit=11):
     np.fill_diagonal(join_costs, np.inf)
     join_costs[cell_of[:, None] == cell_of[None, :]] = np.inf
     if n > exact_limit:
-        state = int(np.argmin(start_costs))
-        order, seen = [state], {cell_of[state]}
-        while len(seen) < n:
-            row = np.where(np.isin(cell_of, list(seen)), np.inf, join_costs[state])
-            state = int(np.argmin(row))
-            order.append(state)
-            seen.add(cell_of[state])
-        return [(s // variants, s % variants) for s in order]
+        return _local_search_order(start_costs, join_costs, variants, n)
     full = (1 << n) - 1
     best = np.full((1 << n, n_states), np.inf)
     parent = np.full((1 << n, n_states), -1, dtype=np.int64)
@@ -1123,6 +1200,62 @@ def order_cells(start_costs, join_costs, variants=4, exact_limit=11):
     return order[::-1]
 
 
+def _variants_for(cells, start_costs, join_costs, variants):
+    """The least total and the states for mowing ``cells`` in this order, each cell's variant
+    chosen by dynamic programming over the sequence."""
+    first = np.arange(cells[0] * variants, (cells[0] + 1) * variants)
+    total = start_costs[first]
+    back = []
+    previous = first
+    for cell in cells[1:]:
+        states = np.arange(cell * variants, (cell + 1) * variants)
+        through = total[:, None] + join_costs[np.ix_(previous, states)]
+        back.append(np.argmin(through, axis=0))
+        total = through[back[-1], np.arange(variants)]
+        previous = states
+    k = int(np.argmin(total))
+    picked = [k]
+    for arg in reversed(back):
+        k = int(arg[k])
+        picked.append(k)
+    picked.reverse()
+    return float(np.min(total)), [(cell, v) for cell, v in zip(cells, picked)]
+
+
+def _local_search_order(start_costs, join_costs, variants, n, starts=4):
+    """Beyond Held-Karp's reach: nearest next from the ``starts`` cheapest first states, each
+    improved by moving one cell or reversing a run of cells while that lowers the total (the
+    variants re-chosen for every candidate order); the best result."""
+    cell_of = np.arange(len(start_costs)) // variants
+    best = None
+    for first in np.argsort(start_costs)[:starts]:
+        state = int(first)
+        cells, seen = [int(cell_of[state])], {int(cell_of[state])}
+        while len(seen) < n:
+            row = np.where(np.isin(cell_of, list(seen)), np.inf, join_costs[state])
+            state = int(np.argmin(row))
+            cells.append(int(cell_of[state]))
+            seen.add(int(cell_of[state]))
+        cost, order = _variants_for(cells, start_costs, join_costs, variants)
+        improved = True
+        while improved:
+            improved = False
+            candidates = []
+            for i in range(n):
+                rest = cells[:i] + cells[i + 1:]
+                candidates.extend(rest[:j] + [cells[i]] + rest[j:] for j in range(n) if j != i)
+            candidates.extend(cells[:i] + cells[i:j + 1][::-1] + cells[j + 1:]
+                              for i in range(n) for j in range(i + 1, n))
+            for candidate in candidates:
+                c_cost, c_order = _variants_for(candidate, start_costs, join_costs, variants)
+                if c_cost < cost - 1e-9:
+                    cost, order, cells, improved = c_cost, c_order, candidate, True
+                    break
+        if best is None or cost < best[0]:
+            best = (cost, order)
+    return best[1]
+
+
 def _way_back(path, p, router):
     """Out of a dead end: the way back along ``path`` (newest first) to the earlier vertex
     from which a transit to ``p`` makes the shortest total, and that transit; (None, None) if
@@ -1140,6 +1273,32 @@ def _way_back(path, p, router):
         if route is not None:
             return [tuple(q) for q in path[k:-1][::-1]], route
     return None, None
+
+
+def _island_rings_as_laps(rings, lapped, islands, spacing):
+    """Lap rings and the inside of the last lap with the domain's hole round each obstacle
+    island (a tree) handed over to the island's own rings: the outermost whole island ring
+    lies within the hole (the robot drives it facing along it, so it may come nearer than the
+    domain's any-heading margin), and a lap along the hole's outline just beside it would cut
+    the same ground again. The lanes then reach to half a spacing outside that ring, as they
+    reach to half a spacing inside an outer lap. A hole shared with other obstacles or no-go
+    areas keeps its lap."""
+    if not islands or lapped.is_empty:
+        return rings, lapped
+    holes = [r for r in rings if _signed_area(r) <= 0.0]
+    handed = []
+    for lap in islands:
+        if lap.enclosed is None:
+            continue
+        for hole in holes:
+            hole_area = Polygon(hole)
+            if (hole_area.contains(lap.enclosed) and hole_area.area < grow(lap.enclosed, spacing).area
+                    and hole not in [h for h, _ in handed]):
+                handed.append((hole, hole_area.difference(lap.enclosed)))
+    if not handed:
+        return rings, lapped
+    kept = [r for r in rings if all(r is not h for h, _ in handed)]
+    return kept, union([lapped] + [annulus for _, annulus in handed])
 
 
 def planning_ground(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles=None,
@@ -1171,14 +1330,17 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     spacing, footprint, obstacles, domain, router = planning_ground(zones_safety, zones_cut, cutter, params,
                                                                     obstacles, footprint)
     rings, lapped = perimeter_laps(domain, spacing, params.perimeter_laps, params.simplify_tolerance)
+    islands, islands_skipped = island_laps(obstacles, domain, zones_safety, cutter, footprint, spacing,
+                                           params.body_clearance)
+    rings, lapped = _island_rings_as_laps(rings, lapped, islands, spacing)
     # Lanes lie a spacing inside the last lap and end half a spacing plus the disc's lead short
     # of it, so that base_link's U-turns between them stay inside it (the disc swings out
     # beyond, over the lap's swath).
     lane_area = union([shrink(lapped, spacing / 2)]) if rings else lapped
+    lane_area = union([lane_area])
     end_trim = cutter.offset if rings else 0.0
-    islands, islands_skipped = island_laps(obstacles, domain, zones_safety, cutter, footprint, spacing,
-                                           params.body_clearance)
-    angle = choose_angle(lane_area, spacing, params.angle_step_deg, params.turn_cost_m) if not lane_area.is_empty else 0.0
+    angle = (choose_angle(lane_area, spacing, params.angle_step_deg, params.turn_cost_m, lapped)
+             if not lane_area.is_empty else 0.0)
 
     path, kinds = [], []
     fixed_yaw = {}   # path index -> the heading the robot has there (rings, U-turns)
@@ -1356,10 +1518,54 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             last = state
 
     waypoints, path = waypoints_along(path, kinds, cutter, fixed_yaw)
+    fill = _gap_fill(path, domain, zones_safety, zones_cut, cutter, params, obstacles, footprint) if path else None
+    if fill is not None:
+        waypoints, path = waypoints + fill.waypoints, path + fill.disc_path
     return Plan(waypoints=waypoints, disc_path=path, domain=domain,
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
                 islands=len(islands), islands_skipped=islands_skipped, skipped_cells=skipped_cells,
-                skipped_laps=skipped_laps, ways_back=ways_back)
+                skipped_laps=skipped_laps, ways_back=ways_back,
+                fill_passes=fill.n_lanes if fill is not None else 0)
+
+
+def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles, footprint,
+              resolution=0.05, min_width_cells=3):
+    """Passes over what the plan's own swaths leave uncut of the cuttable area, planned as the
+    touch-up plans them (``touch_up.plan_touch_up``), from the plan's end; None if nothing is
+    left. Where a strip of the lane area between two laps is too narrow for the lane lines to
+    meet it (the lines lie a spacing apart across the whole lawn), nothing else cuts it (it was
+    cut or not by the chance of a transit passing). Only gaps at least ``min_width_cells`` cells
+    wide count: the cells along the outline that the disc, kept ``tracking_margin`` inside,
+    just misses are no gaps."""
+    from scipy import ndimage
+
+    from .coverage import CUT, UNCUT, CoverageGrid
+    from .touch_up import TouchUpParams, plan_touch_up
+
+    cuttable = cuttable_area(zones_cut, obstacles, cutter, footprint, params.body_clearance)
+    grid = CoverageGrid(cuttable, cutter.radius, resolution)
+    for a, b in zip(disc_path[:-1], disc_path[1:]):
+        grid.mark_segment(a, b)
+    uncut = grid.in_cut_area & ~grid.cut
+    wide = ndimage.binary_opening(uncut, structure=np.ones((min_width_cells, min_width_cells), dtype=bool))
+    if not wide.any():
+        return None
+    labels, _ = ndimage.label(uncut)
+    gaps = np.isin(labels, np.unique(labels[wide]))
+    # only where the plan goes: a lawn no transit reaches is reported as skipped, not filled
+    visited = [part for part in polygons_of(domain)
+               if part.distance(LineString(disc_path) if len(disc_path) > 1 else Point(disc_path[0])) < 10 * EDGE_EPS]
+    gaps &= contains_points(grow(union(visited), cutter.radius), grid._cx, grid._cy) if visited else False
+    if not gaps.any():
+        return None
+    coverage_map = grid.to_map()
+    data = np.asarray(coverage_map.data).copy()
+    data[grid.in_cut_area] = CUT
+    data[gaps] = UNCUT
+    coverage_map.data = data
+    fill, _ = plan_touch_up(zones_safety, zones_cut, coverage_map, cutter, params, TouchUpParams(), obstacles,
+                            start=disc_path[-1], footprint=footprint)
+    return fill if fill.waypoints else None
 
 
 def waypoints_along(path, kinds, cutter: Cutter, fixed_yaw=None):
