@@ -1323,10 +1323,13 @@ def planning_ground(zones_safety, zones_cut, cutter: Cutter, params: PlannerPara
 
 
 def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = PlannerParams(),
-             obstacles=None, start=None, footprint: Footprint = None):
+             obstacles=None, start=None, footprint: Footprint = None, gap_passes=None):
     """The full plan from the safety zone and cut area (shapely areas), optional obstacle
     polygons (e.g. ``obstacles_from_map``), the robot's start (disc centre; default: anywhere)
-    and its footprint (default: rosshaun_description's)."""
+    and its footprint (default: rosshaun_description's). What the plan's swaths leave uncut
+    is filled (``_gap_fill``): single passes are planned again with the plan as extras
+    (``gap_passes``, disc-centre segments), put where they lengthen the joins least; the rest
+    is appended at the end."""
     spacing, footprint, obstacles, domain, router = planning_ground(zones_safety, zones_cut, cutter, params,
                                                                     obstacles, footprint)
     rings, lapped = perimeter_laps(domain, spacing, params.perimeter_laps, params.simplify_tolerance)
@@ -1461,6 +1464,7 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     # The inner rings and the islands' rings, each put where it lengthens the joins least.
     extras = [[(ring, {}) for ring in _ring_starts(r)] for r in inner]
     extras += [lap.options[::max(1, len(lap.options) // EXTRA_OPTIONS)][:EXTRA_OPTIONS] for lap in islands]
+    extras += [[([tuple(a), tuple(b)], {}), ([tuple(b), tuple(a)], {})] for a, b in gap_passes or ()]
     if extras:
         here_pt = here if here is not None else (entries[0] if entries else extras[0][0][0][0])
         sequence = _insert_extras(sequence, extras, here_pt, entries, exits, join_costs if locals_ else None,
@@ -1518,21 +1522,25 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             last = state
 
     waypoints, path = waypoints_along(path, kinds, cutter, fixed_yaw)
-    fill = _gap_fill(path, domain, zones_safety, zones_cut, cutter, params, obstacles, footprint) if path else None
+    fill, patches = (_gap_fill(path, domain, zones_safety, zones_cut, cutter, params, obstacles, footprint)
+                     if path else (None, []))
+    singles = [patch.passes[0] for patch in patches if len(patch.passes) == 1]
+    if fill is not None and gap_passes is None and singles:
+        return plan_mow(zones_safety, zones_cut, cutter, params, obstacles, start, footprint, gap_passes=singles)
     if fill is not None:
         waypoints, path = waypoints + fill.waypoints, path + fill.disc_path
     return Plan(waypoints=waypoints, disc_path=path, domain=domain,
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
                 islands=len(islands), islands_skipped=islands_skipped, skipped_cells=skipped_cells,
                 skipped_laps=skipped_laps, ways_back=ways_back,
-                fill_passes=fill.n_lanes if fill is not None else 0)
+                fill_passes=len(gap_passes or ()) + (fill.n_lanes if fill is not None else 0))
 
 
 def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles, footprint,
               resolution=0.05, min_width_cells=3):
     """Passes over what the plan's own swaths leave uncut of the cuttable area, planned as the
-    touch-up plans them (``touch_up.plan_touch_up``), from the plan's end; None if nothing is
-    left. Where a strip of the lane area between two laps is too narrow for the lane lines to
+    touch-up plans them (``touch_up.plan_touch_up``), from the plan's end, and the patches
+    (``touch_up.Patch``); (None, []) if nothing is left. Where a strip of the lane area between two laps is too narrow for the lane lines to
     meet it (the lines lie a spacing apart across the whole lawn), nothing else cuts it (it was
     cut or not by the chance of a transit passing). Only gaps at least ``min_width_cells`` cells
     wide count: the cells along the outline that the disc, kept ``tracking_margin`` inside,
@@ -1549,7 +1557,7 @@ def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params
     uncut = grid.in_cut_area & ~grid.cut
     wide = ndimage.binary_opening(uncut, structure=np.ones((min_width_cells, min_width_cells), dtype=bool))
     if not wide.any():
-        return None
+        return None, []
     labels, _ = ndimage.label(uncut)
     gaps = np.isin(labels, np.unique(labels[wide]))
     # only where the plan goes: a lawn no transit reaches is reported as skipped, not filled
@@ -1557,15 +1565,15 @@ def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params
                if part.distance(LineString(disc_path) if len(disc_path) > 1 else Point(disc_path[0])) < 10 * EDGE_EPS]
     gaps &= contains_points(grow(union(visited), cutter.radius), grid._cx, grid._cy) if visited else False
     if not gaps.any():
-        return None
+        return None, []
     coverage_map = grid.to_map()
     data = np.asarray(coverage_map.data).copy()
     data[grid.in_cut_area] = CUT
     data[gaps] = UNCUT
     coverage_map.data = data
-    fill, _ = plan_touch_up(zones_safety, zones_cut, coverage_map, cutter, params, TouchUpParams(), obstacles,
-                            start=disc_path[-1], footprint=footprint)
-    return fill if fill.waypoints else None
+    fill, patches = plan_touch_up(zones_safety, zones_cut, coverage_map, cutter, params, TouchUpParams(), obstacles,
+                                  start=disc_path[-1], footprint=footprint)
+    return (fill, patches) if fill.waypoints else (None, [])
 
 
 def waypoints_along(path, kinds, cutter: Cutter, fixed_yaw=None):
