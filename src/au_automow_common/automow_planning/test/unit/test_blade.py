@@ -105,3 +105,14 @@ def test_a_stopped_robot_next_to_the_edge_may_turn_either_way():
     assert not stopped.on and "about to leave" in stopped.reason
     # well inside, a stopped robot keeps its blade
     assert check.decide(10.0, (2.0, 1.0, 0.0), 10.0, MOW, 10.0, 0.01, velocity=(0.0, 0.0)).on
+
+
+def test_a_robot_braking_to_a_stop_next_to_the_edge_counts_as_stopped():
+    """At 0.08 m/s, braking at move_base's acc_lim_x (0.5 m/s^2), the robot stands still within
+    the look-ahead and may then turn before the next decision reaches the relay: off next to
+    the edge (the coverage bench caught the blade on for the first 0.06 s of such a turn)."""
+    check = BladeInterlock(CUT_AREA, CUTTER, PARAMS)
+    along = (10.0 - 0.15 - 0.002, 3.0 - 0.12, math.pi / 2)
+    braking = check.decide(10.0, along, 10.0, MOW, 10.0, 0.01, velocity=(0.08, 0.0))
+    assert not braking.on and "about to leave" in braking.reason
+    assert check.decide(10.0, (2.0, 1.0, 0.0), 10.0, MOW, 10.0, 0.01, velocity=(0.08, 0.0)).on

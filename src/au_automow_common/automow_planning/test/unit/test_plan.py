@@ -446,3 +446,44 @@ def test_crowded_waypoints_on_a_smooth_stretch_are_thinned_but_corners_stay():
     assert [w.x for w in kept] == [0.0, 0.05, 0.10, 0.10, 0.2] and len(kept_discs) == len(kept)
     assert all(math.hypot(b.x - a.x, b.y - a.y) >= MIN_WAYPOINT_GAP or a.kind != b.kind or (da == db)
                for a, b, da, db in zip(kept, kept[1:], kept_discs, kept_discs[1:]))
+
+
+def test_beyond_the_exact_search_the_cell_order_beats_nearest_next():
+    # 14 cells (beyond Held-Karp's limit here): the local search's order costs no more than the
+    # nearest-next order from any start it tries (clearly less than from the cheapest start
+    # alone, the fallback before), and visits each cell once.
+    rng = np.random.default_rng(11)
+    n, variants = 14, 4
+    start = rng.uniform(1, 9, n * variants)
+    joins = rng.uniform(1, 9, (n * variants, n * variants))
+
+    def cost(order):
+        states = [c * variants + v for c, v in order]
+        return start[states[0]] + sum(joins[a, b] for a, b in zip(states, states[1:]))
+
+    def nearest_next(first):
+        order, seen, state = [(first // variants, first % variants)], {first // variants}, first
+        while len(seen) < n:
+            state = min((s for s in range(n * variants) if s // variants not in seen), key=lambda s: joins[state, s])
+            order.append((state // variants, state % variants))
+            seen.add(state // variants)
+        return order
+
+    order = order_cells(start.copy(), joins.copy(), variants=variants, exact_limit=5)
+    assert sorted(c for c, _ in order) == list(range(n))
+    assert cost(order) <= min(cost(nearest_next(int(s))) for s in np.argsort(start)[:4]) + 1e-9
+    assert cost(order) < cost(nearest_next(int(np.argmin(start)))) - 1.0   # what the old fallback made
+
+
+def test_gap_passes_cut_what_the_plans_own_swaths_leave():
+    from automow_planning.plan import _gap_fill
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (6, 0), (6, 4), (0, 4)]], no_go=[]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), start=(1.0, 1.0), footprint=FOOTPRINT)
+    assert plan.fill_passes == 0   # a plain rectangle: the laps and lanes leave no gap
+    # half the plan's path driven: the rest of the lawn is one gap, and the passes cut it
+    half = plan.disc_path[:len(plan.disc_path) // 2]
+    fill, patches = _gap_fill(half, plan.domain, zones.safety, zones.cut_area, CUTTER, PlannerParams(), None, FOOTPRINT)
+    assert fill is not None and patches
+    before = LineString(half).buffer(CUTTER.radius).intersection(zones.cut_area).area
+    after = LineString(half + fill.disc_path).buffer(CUTTER.radius).intersection(zones.cut_area).area
+    assert before < 0.8 * zones.cut_area.area and after > 0.97 * zones.cut_area.area
