@@ -1117,37 +1117,40 @@ def _sequence_cost(items, ways, cost):
     return float(total.min()), [(item, ways[item][1][k]) for item, k in zip(items, chosen)]
 
 
+def _moved(items):
+    """Every order with one item moved to another place."""
+    n = len(items)
+    for i in range(n):
+        rest = items[:i] + items[i + 1:]
+        for j in range(n):
+            if j != i:
+                yield rest[:j] + [items[i]] + rest[j:]
+
+
+def _reversed_runs(items):
+    """Every order with one run of items reversed."""
+    n = len(items)
+    for i in range(n):
+        for j in range(i + 1, n):
+            yield items[:i] + items[i:j + 1][::-1] + items[j + 1:]
+
+
 def _improve_sequence(items, ways, cost, max_rounds=200):
     """Local search over the order of ``items`` (see ``_sequence_cost``): move one item to
-    another place or reverse a run, take the first change that lowers the total, until none
-    does; returns [(item, column)]."""
+    another place or (when no move helps) reverse a run, take the first change that lowers the
+    total, until none does; returns [(item, column)]."""
     items = list(items)
     best, picked = _sequence_cost(items, ways, cost)
-    n = len(items)
     for _ in range(max_rounds):
         improved = False
-        for i in range(n):
-            rest = items[:i] + items[i + 1:]
-            for j in range(n):
-                if j == i:
-                    continue
-                candidate = rest[:j] + [items[i]] + rest[j:]
+        for neighbours in (_moved, _reversed_runs):
+            for candidate in neighbours(items):
                 value, chosen = _sequence_cost(candidate, ways, cost)
                 if value < best - 1e-9:
                     best, picked, items, improved = value, chosen, candidate, True
                     break
             if improved:
                 break
-        if not improved:
-            for i in range(n):
-                for j in range(i + 1, n):
-                    candidate = items[:i] + items[i:j + 1][::-1] + items[j + 1:]
-                    value, chosen = _sequence_cost(candidate, ways, cost)
-                    if value < best - 1e-9:
-                        best, picked, items, improved = value, chosen, candidate, True
-                        break
-                if improved:
-                    break
         if not improved:
             break
     return picked
