@@ -22,6 +22,7 @@ point is either within half a spacing of a lane, or the perpendicular to the nea
 the lane region, so it is within half a spacing of the last lap), hence the swaths cover
 ``reachable_area`` = the domain grown by the disc radius.
 """
+import itertools
 import math
 from dataclasses import dataclass, field
 from typing import List, Tuple
@@ -1088,7 +1089,7 @@ def _insert_extras(sequence, extras, here, entries, exits, join_costs, router, t
         js = [j for j, (owner, _) in enumerate(options) if owner == i]
         ways[("extra", i)] = ([1 + n_c + j for j in js], [n_c + j for j in js])
     items = [("cell", s // variants) if kind == "cell" else ("extra", options[j][0]) for kind, s, j in seq]
-    picked = _improve_sequence(items, ways, cost)
+    _, picked = _improve_sequence(items, ways, cost)
     out = []
     for (kind, _), col in picked:
         out.append(("cell", col) if kind == "cell" else ("extra", options[col - n_c][1]))
@@ -1138,10 +1139,11 @@ def _reversed_runs(items):
 def _improve_sequence(items, ways, cost, max_rounds=200):
     """Local search over the order of ``items`` (see ``_sequence_cost``): move one item to
     another place or (when no move helps) reverse a run, take the first change that lowers the
-    total, until none does; returns [(item, column)]."""
+    total, until none does or after ``max_rounds`` changes (None: no limit); returns the total
+    and [(item, column)]."""
     items = list(items)
     best, picked = _sequence_cost(items, ways, cost)
-    for _ in range(max_rounds):
+    for _ in (itertools.count() if max_rounds is None else range(max_rounds)):
         improved = False
         for neighbours in (_moved, _reversed_runs):
             for candidate in neighbours(items):
@@ -1153,7 +1155,7 @@ def _improve_sequence(items, ways, cost, max_rounds=200):
                 break
         if not improved:
             break
-    return picked
+    return best, picked
 
 
 def order_cells(start_costs, join_costs, variants=4, exact_limit=11):
@@ -1203,33 +1205,16 @@ def order_cells(start_costs, join_costs, variants=4, exact_limit=11):
     return order[::-1]
 
 
-def _variants_for(cells, start_costs, join_costs, variants):
-    """The least total and the states for mowing ``cells`` in this order, each cell's variant
-    chosen by dynamic programming over the sequence."""
-    first = np.arange(cells[0] * variants, (cells[0] + 1) * variants)
-    total = start_costs[first]
-    back = []
-    previous = first
-    for cell in cells[1:]:
-        states = np.arange(cell * variants, (cell + 1) * variants)
-        through = total[:, None] + join_costs[np.ix_(previous, states)]
-        back.append(np.argmin(through, axis=0))
-        total = through[back[-1], np.arange(variants)]
-        previous = states
-    k = int(np.argmin(total))
-    picked = [k]
-    for arg in reversed(back):
-        k = int(arg[k])
-        picked.append(k)
-    picked.reverse()
-    return float(np.min(total)), [(cell, v) for cell, v in zip(cells, picked)]
-
-
 def _local_search_order(start_costs, join_costs, variants, n, starts=4):
     """Beyond Held-Karp's reach: nearest next from the ``starts`` cheapest first states, each
-    improved by moving one cell or reversing a run of cells while that lowers the total (the
-    variants re-chosen for every candidate order); the best result."""
+    improved by ``_improve_sequence`` (moving one cell or reversing a run of cells while that
+    lowers the total, the variants re-chosen for every candidate order); the best result."""
     cell_of = np.arange(len(start_costs)) // variants
+    # _sequence_cost's terms: row 0 starts, row 1 + s leaves state s; a cell is entered at its
+    # variants' states and left by their rows
+    cost = np.vstack([start_costs[None, :], join_costs])
+    ways = {c: ([1 + s for s in range(c * variants, (c + 1) * variants)], list(range(c * variants, (c + 1) * variants)))
+            for c in range(n)}
     best = None
     for first in np.argsort(start_costs)[:starts]:
         state = int(first)
@@ -1239,23 +1224,9 @@ def _local_search_order(start_costs, join_costs, variants, n, starts=4):
             state = int(np.argmin(row))
             cells.append(int(cell_of[state]))
             seen.add(int(cell_of[state]))
-        cost, order = _variants_for(cells, start_costs, join_costs, variants)
-        improved = True
-        while improved:
-            improved = False
-            candidates = []
-            for i in range(n):
-                rest = cells[:i] + cells[i + 1:]
-                candidates.extend(rest[:j] + [cells[i]] + rest[j:] for j in range(n) if j != i)
-            candidates.extend(cells[:i] + cells[i:j + 1][::-1] + cells[j + 1:]
-                              for i in range(n) for j in range(i + 1, n))
-            for candidate in candidates:
-                c_cost, c_order = _variants_for(candidate, start_costs, join_costs, variants)
-                if c_cost < cost - 1e-9:
-                    cost, order, cells, improved = c_cost, c_order, candidate, True
-                    break
-        if best is None or cost < best[0]:
-            best = (cost, order)
+        total, picked = _improve_sequence(cells, ways, cost, max_rounds=None)
+        if best is None or total < best[0]:
+            best = (total, [(cell, state % variants) for cell, state in picked])
     return best[1]
 
 
