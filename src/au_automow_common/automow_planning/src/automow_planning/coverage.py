@@ -56,9 +56,11 @@ class CoverageGrid:
         """A mask of the cells whose centres lie in ``area`` (a shapely area)."""
         return contains_points(area, self._cx, self._cy)
 
-    def covered_fraction(self) -> float:
-        total = int(self.in_cut_area.sum())
-        return float((self.cut & self.in_cut_area).sum()) / total if total else 0.0
+    def covered_fraction(self, cells=None) -> float:
+        """The cut share of ``cells`` (a mask, e.g. ``cells_in``; default: the cut area's cells)."""
+        cells = self.in_cut_area if cells is None else cells
+        total = int(cells.sum())
+        return float((self.cut & cells).sum()) / total if total else 0.0
 
     def to_map(self) -> OccupancyMap:
         out = self.grid.copy()

@@ -94,8 +94,7 @@ class TrueCoverage:
 
     def covered_fraction(self) -> float:
         """The cut share of the judged ground."""
-        total = int(self.judged.sum())
-        return float((self.grid.cut & self.judged).sum()) / total if total else 0.0
+        return self.grid.covered_fraction(self.judged)
 
     def cut_area_fraction(self) -> float:
         """The cut share of the whole cut area."""
