@@ -369,6 +369,12 @@ def test_cells_are_ordered_for_the_shortest_joins_and_dead_ends_last():
     assert sorted(c for c, _ in big) == list(range(14))
 
 
+def _order_cost(order, start, joins, variants):
+    """What a cell order [(cell, variant)] costs: the first state's start plus its joins."""
+    states = [c * variants + v for c, v in order]
+    return start[states[0]] + sum(joins[a, b] for a, b in zip(states, states[1:]))
+
+
 def test_the_exact_cell_order_is_no_longer_than_any_other():
     import itertools
     rng = np.random.default_rng(7)
@@ -377,8 +383,7 @@ def test_the_exact_cell_order_is_no_longer_than_any_other():
     joins = rng.uniform(0, 10, (n * variants, n * variants))
 
     def cost(order):
-        states = [c * variants + v for c, v in order]
-        return start[states[0]] + sum(joins[a, b] for a, b in zip(states, states[1:]))
+        return _order_cost(order, start, joins, variants)
 
     best = min(cost([(c, v) for c, v in zip(perm, vs)])
                for perm in itertools.permutations(range(n)) for vs in itertools.product(range(variants), repeat=n))
@@ -458,8 +463,7 @@ def test_beyond_the_exact_search_the_cell_order_beats_nearest_next():
     joins = rng.uniform(1, 9, (n * variants, n * variants))
 
     def cost(order):
-        states = [c * variants + v for c, v in order]
-        return start[states[0]] + sum(joins[a, b] for a, b in zip(states, states[1:]))
+        return _order_cost(order, start, joins, variants)
 
     def nearest_next(first):
         order, seen, state = [(first // variants, first % variants)], {first // variants}, first
