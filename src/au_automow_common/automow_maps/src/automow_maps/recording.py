@@ -1,7 +1,9 @@
 """``field_mapper``'s core (no ROS): corners recorded one button press at a time.
 
 The first polygon is the main lawn; ``start_polygon("no_go")`` or ``start_polygon("lawn")``
-begins the next one (a flower bed, a pond, a second lawn zone)::
+begins the next one (a flower bed, a pond, a second lawn zone). The robot cannot stand on a
+bed or a pond: a no-go island is recorded by driving round it, and ``no_go_inset`` says how far
+inside that loop the island's edge lies, so the saved outline is the loop shrunk by it::
 
     >>> rec = Recorder(min_corner_distance=0.1)
     >>> for x, y in [(0, 0), (5, 0), (5, 0.05), (5, 4), (0, 4)]:
@@ -12,7 +14,7 @@ begins the next one (a flower bed, a pond, a second lawn zone)::
 from dataclasses import dataclass, field
 from typing import List, Tuple
 
-from .geometry import ZoneError, clean_polygon
+from .geometry import ZoneError, clean_polygon, polygons_of, shrink
 from .zones import Perimeter
 
 KINDS = ("lawn", "no_go")
@@ -25,8 +27,11 @@ class RecordedPolygon:
 
 
 class Recorder:
-    def __init__(self, min_corner_distance=0.1, frame_id="map"):
+    def __init__(self, min_corner_distance=0.1, frame_id="map", no_go_inset=0.0):
+        if no_go_inset < 0.0:
+            raise ValueError(f"no_go_inset: must be >= 0 m, got {no_go_inset}")
         self.min_corner_distance = float(min_corner_distance)
+        self.no_go_inset = float(no_go_inset)
         self.frame_id = frame_id
         self.polygons = [RecordedPolygon("lawn")]
 
@@ -65,15 +70,28 @@ class Recorder:
 
     def to_perimeter(self) -> Perimeter:
         """The recording as a Perimeter; empty polygons are left out, any other polygon that is
-        not usable (fewer than 3 corners, no area) raises ZoneError naming it."""
+        not usable (fewer than 3 corners, no area, a no-go loop with nothing left
+        ``no_go_inset`` inside it) raises ZoneError naming it."""
         lawns, no_go = [], []
         for poly in self.polygons:
             if not poly.corners:
                 continue
             target = lawns if poly.kind == "lawn" else no_go
             name = f"{'lawns' if poly.kind == 'lawn' else 'no_go'}[{len(target)}]"
-            clean_polygon(poly.corners, name, warn=lambda _msg: None)
-            target.append(list(poly.corners))
+            cleaned = clean_polygon(poly.corners, name, warn=lambda _msg: None)
+            if poly.kind == "no_go" and self.no_go_inset > 0.0:
+                target.extend(self._island_outlines(cleaned, name))
+            else:
+                target.append(list(poly.corners))
         if not lawns:
             raise ZoneError("no lawn recorded: press save_pose at three or more corners first")
         return Perimeter(lawns=lawns, no_go=no_go, frame_id=self.frame_id)
+
+    def _island_outlines(self, loop, name):
+        """The island's outline(s) ``no_go_inset`` inside the driven ``loop`` (a loop pinched in
+        the middle leaves two islands); an island's holes are filled (it stays all no-go)."""
+        parts = polygons_of(shrink(loop, self.no_go_inset))
+        if not parts:
+            raise ZoneError(f"{name}: nothing left {self.no_go_inset:.2f} m inside the recorded loop "
+                            f"(loop too small for no_go_inset)")
+        return [[(float(x), float(y)) for x, y in part.exterior.coords[:-1]] for part in parts]

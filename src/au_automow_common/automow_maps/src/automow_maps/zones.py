@@ -12,8 +12,9 @@ stood on, about 1 m inside the real lawn edge) and no-go islands (flower beds, a
   centre).
 
 The recorded outline already lies about 1 m inside the real lawn edge (the thesis drives it that
-way), a no-go outline is the bed or pond itself: ``no_go_margin`` keeps the robot's body, which
-reaches ~0.47 m from base_link when it turns, off its edge (and its border stones).
+way), a no-go outline is the bed or pond itself (field_mapper's ``no_go_inset`` turns the loop
+driven round it into that outline): ``no_go_margin`` keeps the robot's body, which reaches
+~0.47 m from base_link when it turns, off its edge (and its border stones).
 
 The perimeter YAML (written by field_mapper, read by field_publisher)::
 

@@ -47,3 +47,35 @@ def test_nothing_recorded_is_refused():
         Recorder().to_perimeter()
     with pytest.raises(ZoneError, match="kind"):
         Recorder().start_polygon("pond")
+
+
+def _record_lawn_and_island(rec, island):
+    for p in [(0, 0), (10, 0), (10, 8), (0, 8)]:
+        rec.add_corner(*p)
+    rec.start_polygon("no_go")
+    for p in island:
+        rec.add_corner(*p)
+    return rec.to_perimeter()
+
+
+def test_no_go_loop_is_saved_shrunk_by_the_inset_and_the_lawn_is_not():
+    loop = [(3, 2), (6, 2), (6, 5), (3, 5)]   # driven 0.5 m round a 2 m x 2 m bed
+    perimeter = _record_lawn_and_island(Recorder(no_go_inset=0.5), loop)
+    assert perimeter.lawns[0] == [(0.0, 0.0), (10.0, 0.0), (10.0, 8.0), (0.0, 8.0)]
+    assert len(perimeter.no_go) == 1
+    xs, ys = zip(*perimeter.no_go[0])
+    assert (min(xs), max(xs), min(ys), max(ys)) == pytest.approx((3.5, 5.5, 2.5, 4.5))
+    assert _record_lawn_and_island(Recorder(), loop).no_go[0] == [(3.0, 2.0), (6.0, 2.0), (6.0, 5.0), (3.0, 5.0)]
+
+
+def test_pinched_no_go_loop_leaves_two_islands():
+    # two 2 m squares joined by a 0.4 m neck: 0.3 m inside the loop the neck is gone
+    loop = [(1, 1), (3, 1), (3, 1.8), (4, 1.8), (4, 1), (6, 1), (6, 3), (4, 3), (4, 2.2), (3, 2.2), (3, 3), (1, 3)]
+    assert len(_record_lawn_and_island(Recorder(no_go_inset=0.3), loop).no_go) == 2
+
+
+def test_no_go_loop_smaller_than_the_inset_is_refused_by_name():
+    with pytest.raises(ZoneError, match="no_go\\[0\\].*inside the recorded loop"):
+        _record_lawn_and_island(Recorder(no_go_inset=0.6), [(3, 2), (4, 2), (4, 3), (3, 3)])
+    with pytest.raises(ValueError, match="no_go_inset"):
+        Recorder(no_go_inset=-0.1)
