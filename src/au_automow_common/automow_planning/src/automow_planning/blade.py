@@ -8,8 +8,9 @@ The blade may spin only while all of these hold, checked on every tick:
   a robot at a standstill may also start to turn in place either way (at ``yaw_acceleration``);
 * the controller reports RUN or MOW on ``ardu_status`` (so BLOCKED after a bumper hit, ERROR
   after an e-stop, IDLE, SLEEP and INIT are never overridden), and that report is fresh;
-* the robot's pose is fresh and localization is confident: the largest eigenvalue of amcl's
-  x-y covariance is below ``max_position_variance``.
+* the robot's pose is fresh (at most ``pose_timeout`` old; a pose that old is carried on to now
+  along the robot's motion before the disc is checked) and localization is confident: the
+  largest eigenvalue of amcl's x-y covariance is below ``max_position_variance``.
 
     >>> from shapely.geometry import box
     >>> check = BladeInterlock(box(0, 0, 10, 10), Cutter(0.3, 0.12, 0.0), BladeParams())
@@ -41,7 +42,10 @@ class BladeParams:
     """cutter_control's parameters. ``from_params(get)`` reads and validates them."""
 
     max_position_variance: float = 0.04  # ~max_position_variance [m^2]: amcl x-y covariance limit
-    pose_timeout: float = 0.5            # ~pose_timeout [s]: older robot pose -> blade off
+    # ~pose_timeout [s]: older robot pose -> blade off. The demo's map -> base_link (odometry
+    # through rosserial at real-time factor 4) was over 0.5 s old 3.3 % of the time (p99 0.8 s):
+    # 0.5 switched the blade off 455 times in one mow; a pose up to 1 s old is dead-reckoned.
+    pose_timeout: float = 1.0
     status_timeout: float = 1.0          # ~status_timeout [s]: older ardu_status -> blade off
     covariance_timeout: float = 30.0     # ~covariance_timeout [s]: older amcl_pose -> blade off
     rate: float = 20.0                   # ~rate [Hz]: decisions sent to state_mux (timeout 1.5 s)
@@ -126,6 +130,8 @@ class BladeInterlock:
             return Decision(False, "no localization covariance")
         if not variance < p.max_position_variance:
             return Decision(False, f"localization too uncertain ({variance:.3f} m^2)")
+        if velocity is not None and now > pose_time:
+            pose = predict(pose, velocity, now - pose_time)   # where the stale pose's motion took it
         if not self.disc_inside(pose):
             return Decision(False, "cutter disc not inside the cut area")
         if velocity is not None and p.lookahead > 0.0:

@@ -116,3 +116,15 @@ def test_a_robot_braking_to_a_stop_next_to_the_edge_counts_as_stopped():
     braking = check.decide(10.0, along, 10.0, MOW, 10.0, 0.01, velocity=(0.08, 0.0))
     assert not braking.on and "about to leave" in braking.reason
     assert check.decide(10.0, (2.0, 1.0, 0.0), 10.0, MOW, 10.0, 0.01, velocity=(0.08, 0.0)).on
+
+
+def test_stale_pose_is_carried_on_along_the_motion():
+    interlock = BladeInterlock(CUT_AREA, CUTTER, BladeParams(lookahead=0.0))
+    age = 0.8 * PARAMS.pose_timeout
+    pose = (10.0 - 0.12 - 0.15 - 0.05, 1.0, 0.0)  # disc rim 5 cm from the edge when the pose was taken
+    standing = interlock.decide(10.0, pose, 10.0 - age, MOW, 10.0, 0.01, velocity=(0.0, 0.0))
+    assert standing.on
+    # driving at 0.2 m/s towards the edge it has crossed it by now, though the stale pose is in
+    moved = interlock.decide(10.0, pose, 10.0 - age, MOW, 10.0, 0.01, velocity=(0.2, 0.0))
+    assert not moved.on and "not inside" in moved.reason
+    assert interlock.decide(10.0, pose, 10.0 - age, MOW, 10.0, 0.01, velocity=(-0.2, 0.0)).on
