@@ -78,14 +78,18 @@ class Recorder:
                 continue
             target = lawns if poly.kind == "lawn" else no_go
             name = f"{'lawns' if poly.kind == 'lawn' else 'no_go'}[{len(target)}]"
-            cleaned = clean_polygon(poly.corners, name, warn=lambda _msg: None)
-            if poly.kind == "no_go" and self.no_go_inset > 0.0:
-                target.extend(self._island_outlines(cleaned, name))
-            else:
-                target.append(list(poly.corners))
+            target.extend(self.saved_outlines(poly, name))
         if not lawns:
             raise ZoneError("no lawn recorded: press save_pose at three or more corners first")
         return Perimeter(lawns=lawns, no_go=no_go, frame_id=self.frame_id)
+
+    def saved_outlines(self, poly: RecordedPolygon, name="polygon"):
+        """What ``to_perimeter`` saves for ``poly``: its corners, or for a no-go loop with a
+        ``no_go_inset`` the island's outline(s) inside it. ZoneError if it is not usable."""
+        cleaned = clean_polygon(poly.corners, name, warn=lambda _msg: None)
+        if poly.kind == "no_go" and self.no_go_inset > 0.0:
+            return self._island_outlines(cleaned, name)
+        return [list(poly.corners)]
 
     def _island_outlines(self, loop, name):
         """The island's outline(s) ``no_go_inset`` inside the driven ``loop`` (a loop pinched in
