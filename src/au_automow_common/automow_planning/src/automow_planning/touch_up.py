@@ -11,7 +11,9 @@ A patch narrower than the lane spacing gets one pass down its middle; a wider on
 lane spacing apart. A pass whose line leaves the mowing domain (a strip along the cut area's
 edge, where the disc centre cannot go) is moved across, up to a disc radius, to the nearest
 line that lies in it. Patches the disc cannot reach at all are left out (see ``cuttable_area``
-in the coverage count).
+in the coverage count). Where the transit router finds no way, the touch-up goes along a way the
+robot has driven already (``ways``: the plan's disc path), so that ground the plan reached past a
+narrow passage (a tree in a strip, which only the plan's ring round it passes) stays reachable.
 """
 import math
 from dataclasses import dataclass
@@ -131,17 +133,62 @@ def _lines_of(geom):
     return [g for g in getattr(geom, "geoms", []) if isinstance(g, LineString)]
 
 
+class _ViaDrivenWays:
+    """Transits: the router's way, else one along a way the robot has driven (a polyline of
+    disc centres, drivable either way): from ``a`` onto it, along it, and off it to ``b``, where
+    the three add up shortest. The router's mowing domain keeps the turning circle off every
+    obstacle and its grid loses passages a few cells wide; in session 7's demo the robot ended
+    the plan beyond the tree in the lawn's narrow south strip, which only the plan's ring round
+    the tree passes, and the touch-up reached 8 of its 82 patches."""
+
+    def __init__(self, router, ways):
+        self._router = router
+        self._ways = [np.asarray(way, dtype=float) for way in ways if len(way) >= 2]
+
+    def route(self, a, b):
+        found = self._router.route(a, b)
+        if found is not None:
+            return found
+        best = None   # (cost, way, i, j): onto the way at vertex i, off it at vertex j
+        for way in self._ways:
+            onto = self._router.costs([a], way)[0]
+            off = self._router.costs([b], way)[0]   # transits are the same both ways
+            along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(way, axis=0).T))])
+            # off at j >= i: (onto[i] - along[i]) + (along[j] + off[j]), the first term's prefix minimum
+            enter = onto - along
+            cost = np.minimum.accumulate(enter) + off + along
+            j = int(np.argmin(cost))
+            if np.isfinite(cost[j]) and (best is None or cost[j] < best[0]):
+                best = (float(cost[j]), way, int(np.argmin(enter[:j + 1])), j)
+            # off at j <= i: (onto[i] + along[i]) + (off[j] - along[j])
+            leave = off - along
+            cost = onto + along + np.minimum.accumulate(leave)
+            i = int(np.argmin(cost))
+            if np.isfinite(cost[i]) and (best is None or cost[i] < best[0]):
+                best = (float(cost[i]), way, i, int(np.argmin(leave[:i + 1])))
+        if best is None:
+            return None
+        _, way, i, j = best
+        onto_way, off_way = self._router.route(a, tuple(way[i])), self._router.route(tuple(way[j]), b)
+        if onto_way is None or off_way is None:
+            return None
+        stretch = way[i:j + 1] if i <= j else way[j:i + 1][::-1]
+        return onto_way[:-1] + [tuple(map(float, q)) for q in stretch] + off_way[1:]
+
+
 def plan_touch_up(zones_safety, zones_cut, coverage_map, cutter: Cutter, params: PlannerParams = PlannerParams(),
                   touch_up: TouchUpParams = TouchUpParams(), obstacles=None, start=None,
-                  footprint: Footprint = None):
+                  footprint: Footprint = None, ways=()):
     """The touch-up plan over ``coverage_map``'s uncut patches (same zones, obstacles and
     parameters as ``plan_mow``), nearest patch first from ``start`` (disc centre), each patch's
-    passes joined by U-turns where they fit. Returns the Plan (``n_cells`` = patches driven,
-    ``n_lanes`` = their passes, ``skipped_cells`` = (patch, area) that the disc cannot reach or no
-    transit reaches) and the patches (a patch's part out of the disc's reach is a patch without
-    passes)."""
+    passes joined by U-turns where they fit, transits along ``ways`` (disc-centre polylines the
+    robot has driven, e.g. the plan's ``disc_path``) where the router finds none. Returns the
+    Plan (``n_cells`` = patches driven, ``n_lanes`` = their passes, ``skipped_cells`` = (patch,
+    area) that the disc cannot reach or no transit reaches) and the patches (a patch's part out
+    of the disc's reach is a patch without passes)."""
     spacing, footprint, obstacles, domain, router = planning_ground(zones_safety, zones_cut, cutter, params,
                                                                     obstacles, footprint)
+    router = _ViaDrivenWays(router, ways)
     reachable = reachable_area(domain, cutter)
     patches = []
     for index, polygon in enumerate(uncut_patches(coverage_map, touch_up.touch_up_min_area)):

@@ -124,3 +124,27 @@ def test_patches_far_apart_are_visited_in_a_short_order(zones):
     assert plan.n_lanes == 4
     # round the lawn (15.7 m), not in the strips' listed order back and forth across it (20.5 m)
     assert plan.length < 17.5
+
+
+class _SplitRouter:
+    """A transit router whose domain is two halves either side of x = 5 (a passage it loses)."""
+
+    def route(self, a, b):
+        return [tuple(a), tuple(b)] if (a[0] < 5.0) == (b[0] < 5.0) else None
+
+    def costs(self, sources, targets):
+        return np.array([[math.dist(s, t) if (s[0] < 5.0) == (t[0] < 5.0) else np.inf for t in targets]
+                         for s in sources])
+
+
+def test_a_transit_the_router_cannot_find_goes_along_a_driven_way():
+    from automow_planning.touch_up import _ViaDrivenWays
+    way = [(1.0, 1.0), (3.0, 1.0), (4.9, 1.2), (5.1, 1.2), (7.0, 1.0), (9.0, 1.0), (9.0, 3.0)]
+    assert _ViaDrivenWays(_SplitRouter(), []).route((2.0, 2.0), (8.0, 2.5)) is None
+    for a, b in [((2.0, 2.0), (8.0, 2.5)), ((8.0, 2.5), (2.0, 2.0))]:
+        route = _ViaDrivenWays(_SplitRouter(), [way]).route(a, b)
+        assert route[0] == a and route[-1] == b
+        # straight onto the way's last vertex before the passage, through it, straight off
+        expected = [(4.9, 1.2), (5.1, 1.2)]
+        assert route[1:-1] == (expected if a[0] < 5.0 else expected[::-1])
+    assert _ViaDrivenWays(_SplitRouter(), [way]).route((2.0, 2.0), (3.0, 3.0)) == [(2.0, 2.0), (3.0, 3.0)]
