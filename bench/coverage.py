@@ -457,7 +457,7 @@ def setup(world_name):
     plan = plan_mow(zones.safety, zones.cut_area, cutter, params, obstacles,
                     start=disc_centre((start.x, start.y, start.yaw), cutter), footprint=footprint)
     log(f"plan: {len(plan.waypoints)} waypoints, {plan.n_lanes} lanes, {plan.n_cells} cells, {plan.islands} island "
-        f"rings ({plan.islands_skipped} islands skipped), {plan.fill_passes} gap passes, angle {math.degrees(plan.lane_angle):.0f} deg, disc path "
+        f"rings ({plan.islands_skipped} islands skipped), {plan.trees} trees bent round, {plan.fill_passes} gap passes, angle {math.degrees(plan.lane_angle):.0f} deg, disc path "
         f"{plan.length:.1f} m, planned in {time.time() - t0:.1f} s; cut area {zones.cut_area.area:.1f} m^2, "
         f"cuttable {cuttable.area:.1f} m^2")
     return world, dims, cutter, zones, cuttable, plan

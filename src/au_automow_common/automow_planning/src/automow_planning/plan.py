@@ -36,6 +36,7 @@ from shapely.ops import nearest_points
 from shapely.prepared import prep
 
 from automow_maps.geometry import contains_points, grow, polygons_of, rings_of, shrink, union
+from automow_planning.detour import FILLETS, WIDENINGS, bend_on_lane, find_trees, reach
 from rosshaun_description.dimensions import load_dimensions
 
 # Safety margin kept from the domain's edge by everything the planner emits, against round-off.
@@ -168,6 +169,7 @@ class Plan:
     skipped_laps: int = 0                  # lap rings no way reached
     ways_back: List[float] = field(default_factory=list)  # [m] each way back out of a dead end
     fill_passes: int = 0                   # passes over gaps the plan's swaths left (see _gap_fill)
+    trees: int = 0                         # small trees the lanes bend round (see detour.py)
 
     @property
     def skipped_area(self) -> float:
@@ -284,6 +286,8 @@ class IslandLap:
 
     options: List[Tuple[List[Tuple[float, float]], dict]]   # (disc points, {disc point: yaw})
     enclosed: object = None   # an island's outermost ring, if whole: the area inside its disc path
+    hull: object = None       # the island's convex hull
+    ring: int = 0             # 0: the hugging ring, k: k spacings further out
 
 
 class _BaseCheck:
@@ -364,7 +368,7 @@ def island_laps(obstacles, domain, safety, cutter: Cutter, footprint: Footprint,
                          for run in _true_runs(ok) if len(run) * step >= MIN_ARC]
             found = [options for options in found if options]
             enclosed = Polygon(_discs(ring, tangents, cutter)) if ok.all() and k == n_rings - 1 else None
-            laps.extend(IslandLap(options, enclosed) for options in found)
+            laps.extend(IslandLap(options, enclosed, hull, k) for options in found)
             if not found and k == 0:
                 skipped += 1
     return laps, skipped
@@ -1275,6 +1279,91 @@ def _island_rings_as_laps(rings, lapped, islands, spacing):
     return kept, union([lapped] + [annulus for _, annulus in handed])
 
 
+def _without_trees(rings, lapped, islands, trees, spacing):
+    """(lap rings, inside of the last lap, island laps) with the trees' holes filled and their
+    rings but the hugging one dropped (the lanes bend round them), the other islands' holes
+    handed to their rings (``_island_rings_as_laps``)."""
+    if trees:
+        holes = [t.hole for t in trees]
+        rings = [r for r in rings if all(r is not h for h in holes)]
+        lapped = union([lapped] + [Polygon(h) for h in holes])
+        islands = [lap for lap in islands if lap.ring == 0 or lap.hull is None
+                   or all(lap.hull.centroid.distance(Point(t.centre)) > 1e-6 for t in trees)]
+    rings, lapped = _island_rings_as_laps(rings, lapped, islands, spacing)
+    return rings, lapped, islands
+
+
+def _lane_lines(ground, cutter: Cutter, spacing, params: PlannerParams):
+    """(how far lane ends stay short of the last lap, lane angle, bridged lane lines)."""
+    rings, lapped, _ = ground
+    # Lanes lie a spacing inside the last lap and end half a spacing plus the disc's lead short
+    # of it, so that base_link's U-turns between them stay inside it (the disc swings out
+    # beyond, over the lap's swath).
+    lane_area = union([shrink(lapped, spacing / 2)]) if rings else union([lapped])
+    end_trim = cutter.offset if rings else 0.0
+    angle = (choose_angle(lane_area, spacing, params.angle_step_deg, params.turn_cost_m, lapped)
+             if not lane_area.is_empty else 0.0)
+    return end_trim, angle, _bridged(lanes(lane_area, angle, spacing), lapped, angle)
+
+
+def _bends_along(a, b, trees, bends, angle, cutter: Cutter):
+    """The bends of the lane from ``a`` to ``b`` (disc points in the lane frame) round the trees
+    it passes (``bends``: per tree {line offset: (circle radius, fillet radius)}): [(disc point,
+    yaw, kind)] in the map frame, in driving order; each bend's first point ends a stretch of
+    lane, the rest are its arc ("lap")."""
+    sign = 1.0 if b[0] > a[0] else -1.0
+    centres = [tuple(_rotate([t.centre], -angle)[0]) for t in trees]
+    passed = sorted(((c, bend) for c, bend in zip(centres, bends)
+                     if (a[0] - c[0]) * (b[0] - c[0]) < 0.0 and a[1] in bend), key=lambda t: sign * t[0][0])
+    out = []
+    for centre, bend in passed:
+        radius, fillet = bend[a[1]]
+        way = bend_on_lane(centre, a[1] - sign * cutter.y, sign, radius, fillet, cutter)
+        for i, (disc, yaw, _) in enumerate(way):
+            out.append((tuple(_rotate([disc], angle)[0]), yaw + angle, "lane" if i == 0 else "lap"))
+    return out
+
+
+def _tree_bends(tree, lines, angle, spacing, cutter: Cutter, footprint: Footprint, base_check, disc_free, end_trim,
+                lead=1.0):
+    """{line offset: (circle radius, fillet radius)} for the lane lines near ``tree`` (lane
+    frame), or None if a line does not run on past the tree far enough for its bend (and its
+    lanes' trimmed ends), or no circle of ``WIDENINGS`` with a fillet of ``FILLETS`` gives a bend
+    that, driven either way, keeps base_link in the safety zone with the body's swept outline
+    clear of every obstacle and the disc where the domain (without obstacles) lets it be; lines
+    just beyond the bends are checked straight."""
+    centre = tuple(_rotate([tree.centre], -angle)[0])
+    chosen = {}
+    for v, segs in lines:
+        if abs(v - centre[1]) >= tree.base_radius + max(WIDENINGS) + footprint.half_width + spacing:
+            continue
+        seg = [(t0, t1) for t0, t1 in segs if t0 < centre[0] < t1]
+        for radius, fillet in ((tree.base_radius + w, f) for w in WIDENINGS for f in FILLETS):
+            span = reach(v - centre[1], radius, fillet) + lead
+            if not seg:
+                if any(t0 < centre[0] + span and centre[0] - span < t1 for t0, t1 in segs):
+                    return None   # a lane ending beside the tree
+                break
+            t0, t1 = seg[0]
+            if not (t0 + end_trim < centre[0] - span and centre[0] + span < t1 - end_trim):
+                return None
+            if all(_bend_clear(centre, radius, v, sign, span, fillet, cutter, footprint, base_check, disc_free, angle)
+                   for sign in (1.0, -1.0)):
+                chosen[v] = (radius, fillet)
+                break
+        else:
+            return None
+    return chosen
+
+
+def _bend_clear(centre, radius, v, sign, span, fillet, cutter, footprint, base_check, disc_free, angle):
+    way = bend_on_lane(centre, v - sign * cutter.y, sign, radius, fillet, cutter)
+    ends = [(centre[0] - sign * span, v - sign * cutter.y), (centre[0] + sign * span, v - sign * cutter.y)]
+    bases = [tuple(p) for p in _rotate(ends[:1] + [base for _, _, base in way] + ends[1:], angle)]
+    return (all(base_check.sweep_ok(p, q, footprint) for p, q in zip(bases[:-1], bases[1:]))
+            and all(disc_free.contains(Point(_rotate([disc], angle)[0])) for disc, _, _ in way))
+
+
 def planning_ground(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles=None,
                     footprint: Footprint = None):
     """What every plan over these zones starts from: (lane spacing, footprint (default:
@@ -1309,15 +1398,21 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     rings, lapped = perimeter_laps(domain, spacing, params.perimeter_laps, params.simplify_tolerance)
     islands, islands_skipped = island_laps(obstacles, domain, zones_safety, cutter, footprint, spacing,
                                            params.body_clearance)
-    rings, lapped = _island_rings_as_laps(rings, lapped, islands, spacing)
-    # Lanes lie a spacing inside the last lap and end half a spacing plus the disc's lead short
-    # of it, so that base_link's U-turns between them stay inside it (the disc swings out
-    # beyond, over the lap's swath).
-    lane_area = union([shrink(lapped, spacing / 2)]) if rings else lapped
-    lane_area = union([lane_area])
-    end_trim = cutter.offset if rings else 0.0
-    angle = (choose_angle(lane_area, spacing, params.angle_step_deg, params.turn_cost_m, lapped)
-             if not lane_area.is_empty else 0.0)
+    base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(), params.body_clearance)
+    # Small trees the lanes bend round (see detour.py): their hole and all rings but the hugging
+    # one go; a tree whose bends do not fit the lanes' direction is an island after all.
+    trees = find_trees(obstacles, [r for r in rings if _signed_area(r) <= 0.0], zones_safety,
+                       footprint.half_width + params.body_clearance)
+    disc_free = prep(mow_domain(zones_safety, zones_cut, cutter, None, 0.0, params.tracking_margin))
+    while True:
+        ground = _without_trees(rings, lapped, islands, trees, spacing)
+        end_trim, angle, lines = _lane_lines(ground, cutter, spacing, params)
+        bends = [_tree_bends(t, lines, angle, spacing, cutter, footprint, base_check, disc_free, end_trim)
+                 for t in trees]
+        if all(b is not None for b in bends):
+            break
+        trees = [t for t, b in zip(trees, bends) if b is not None]
+    rings, lapped, islands = ground
 
     path, kinds = [], []
     fixed_yaw = {}   # path index -> the heading the robot has there (rings, U-turns)
@@ -1373,11 +1468,9 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             append(q, "lap", yaws.get(q))
         here = path[-1]
 
-    lines = _bridged(lanes(lane_area, angle, spacing), lapped, angle)
     cells = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs if t1 - t0 > 2 * end_trim + EDGE_EPS])
                        for v, segs in lines])
     n_lanes = sum(len(c) for c in cells)
-    base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(), params.body_clearance)
     step = _line_step(cells)
 
     def u_turn_way(end, before_end, nxt):
@@ -1481,6 +1574,8 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         pts = [tuple(p) for p in _rotate(local, angle)]
         for k in range(1, len(pts)):
             if k % 2 == 1:
+                for disc, yaw, kind in _bends_along(local[k - 1], local[k], trees, bends, angle, cutter):
+                    append(disc, kind, yaw)
                 append(pts[k], "lane")
                 continue
             if u_turn(local[k - 1], local[k - 2], local[k]):
@@ -1507,7 +1602,7 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
                 islands=len(islands), islands_skipped=islands_skipped, skipped_cells=skipped_cells,
                 skipped_laps=skipped_laps, ways_back=ways_back,
-                fill_passes=len(gap_passes or ()) + (fill.n_lanes if fill is not None else 0))
+                fill_passes=len(gap_passes or ()) + (fill.n_lanes if fill is not None else 0), trees=len(trees))
 
 
 def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles, footprint,
