@@ -21,6 +21,8 @@ from dataclasses import dataclass
 import numpy as np
 from shapely.geometry import Polygon
 
+from automow_maps.geometry import grow, polygons_of
+
 FILLETS = (0.4, 0.6, 0.9, 1.3, 2.0, 3.0)   # [m] base_link's arcs off and back onto the lane line, tightest
                                           # first (0.4 m: 0.3 m/s at 0.75 rad/s); the first whose bend
                                           # keeps the body clear is taken (the bumper leads the axle)
@@ -30,24 +32,29 @@ WIDENINGS = (0.1, 0.15, 0.2, 0.25)   # [m] the bend's circle beyond the hugging 
                                      # (at most a spacing less the overlap: the swaths still meet)
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Tree:
-    """A small island the lanes bend round: its centre, the hugging ring's base_link radius (the
-    body's side ``body_clearance`` off its outline), its outline, and the domain's hole round it
-    (the lap ring that the bends replace)."""
+    """A small island the lanes bend round: its centre, the radius of a base_link circle round
+    it with the body's side ``body_clearance`` off its outline, its outline, the domain's hole
+    round it (the lap ring that the bends replace), and the hugging ring (the body's side just
+    that far off the outline) in polar form about the centre: angles (ascending) and radii."""
 
     centre: tuple
     base_radius: float
     hull: object
     hole: list
+    hug_angles: np.ndarray
+    hug_radii: np.ndarray
+
+    def hug_radius(self, theta):
+        """The hugging ring's distance from the centre in direction ``theta`` (map frame)."""
+        return np.interp(np.mod(theta, 2 * math.pi), self.hug_angles, self.hug_radii, period=2 * math.pi)
 
 
 def find_trees(obstacles, holes, safety, side, max_radius=TREE_RADIUS, margin=0.01):
     """The islands among ``obstacles`` (obstacles the body, ``side`` wide, cannot pass between
     are one) lying inside ``safety`` whose outline is within ``max_radius`` of its centre and
     whose domain hole (one of the ring lists ``holes``) holds nothing else."""
-    from automow_maps.geometry import grow, polygons_of
-
     if obstacles is None or obstacles.is_empty:
         return []
     trees = []
@@ -62,7 +69,11 @@ def find_trees(obstacles, holes, safety, side, max_radius=TREE_RADIUS, margin=0.
         around = [h for h in holes if Polygon(h).contains(hull)]
         if len(around) != 1 or not obstacles.intersection(Polygon(around[0])).within(group):
             continue
-        trees.append(Tree((c.x, c.y), radius + side + margin, hull, around[0]))
+        ring = np.asarray(grow(hull, side + margin / 2).exterior.coords)[:-1] - (c.x, c.y)
+        angles = np.mod(np.arctan2(ring[:, 1], ring[:, 0]), 2 * math.pi)
+        order = np.argsort(angles)
+        trees.append(Tree((c.x, c.y), radius + side + margin, hull, around[0], angles[order],
+                          np.hypot(ring[:, 0], ring[:, 1])[order]))
     return trees
 
 
@@ -76,12 +87,36 @@ def _arc(centre, radius, a0, a1, step=ARC_STEP):
             for a in angles]
 
 
-def bend(offset, base_radius, fillet):
+def _looped_arc(radius, loop_radius, a0, a1, step=ARC_STEP):
+    """Clockwise from angle a0 round the whole circle and on to a1 (a1 < a0 + 2 pi is passed
+    once more): spiralling in from ``radius`` to the ring ``loop_radius`` (a function of the
+    angle) over the first quarter turn, out again over the last, with the heading of a robot
+    driving along; the first point left out. The two spirals lie over the same quarter, in
+    opposite senses, so the whole ring is driven but for a sliver there (half the widening at
+    its middle)."""
+    a1 -= 2 * math.pi
+    sweep = a0 - a1
+    n = max(8, int(math.ceil(sweep * radius / step)))
+    s = np.linspace(0.0, sweep, n + 1)
+    quarter = math.pi / 2
+    t = np.clip(np.minimum(s, sweep - s) / quarter, 0.0, 1.0)
+    angles = a0 - s
+    r = radius - (radius - loop_radius(angles)) * (3 * t ** 2 - 2 * t ** 3)
+    pts = np.stack([r * np.cos(angles), r * np.sin(angles)], axis=1)
+    d = np.gradient(pts, axis=0)
+    headings = np.arctan2(d[:, 1], d[:, 0])
+    headings[0], headings[-1] = angles[0] - quarter, angles[-1] - quarter
+    return [((float(x), float(y)), float(h)) for (x, y), h in zip(pts[1:], headings[1:])]
+
+
+def bend(offset, base_radius, fillet, loop_radius=None):
     """base_link's way past a tree at the origin for a lane line at ``offset`` (y, the lane
     running along +x), on a circle of ``base_radius`` joined by fillets of radius ``fillet``:
     [(point, heading)] from where it leaves the line to where it is back on it (both
     included), [] when the line is far enough off. It passes on the side of the line
-    (``offset`` 0 passes left)."""
+    (``offset`` 0 passes left); with ``loop_radius`` (the ring's radius as a function of the
+    angle, in this frame before the side is chosen) it goes once round the tree on that ring on
+    the way (``_looped_arc``)."""
     side = 1.0 if offset >= 0.0 else -1.0
     e = abs(offset)
     if e >= base_radius:
@@ -91,7 +126,8 @@ def bend(offset, base_radius, fillet):
     to_tree = math.atan2(-f1[1], -f1[0])        # from the fillet's centre to the tree's
     first = [((fx, e), 0.0)] + _arc(f1, fillet, -math.pi / 2, to_tree)
     psi1 = math.atan2(first[-1][0][1], first[-1][0][0])   # the tangent point, seen from the tree
-    circle = _arc((0.0, 0.0), base_radius, psi1, math.pi - psi1)
+    circle = (_arc((0.0, 0.0), base_radius, psi1, math.pi - psi1) if loop_radius is None
+              else _looped_arc(base_radius, loop_radius, psi1, math.pi - psi1))
     # back onto the line: the first fillet mirrored across the tree's centre line
     back = [((-x, y), -h) for (x, y), h in reversed(first[:-1])]
     way = first + circle + back
@@ -107,14 +143,21 @@ def reach(offset, base_radius, fillet):
     return math.sqrt((base_radius + fillet) ** 2 - (e + fillet) ** 2)
 
 
-def bend_on_lane(tree_local, base_v, heading_sign, base_radius, fillet, cutter):
+def bend_on_lane(tree_local, base_v, heading_sign, base_radius, fillet, cutter, hug=None):
     """The bend for a lane in the lane frame (x along the lane): base_link on the line
     ``base_v``, travelling towards +x (``heading_sign`` 1) or -x (-1), round the tree at
-    ``tree_local`` (circle ``base_radius``, fillets ``fillet``). Returns [(disc point, yaw, base point)] in the lane frame (yaw in it), []
-    when the line passes clear."""
+    ``tree_local`` (circle ``base_radius``, fillets ``fillet``, a loop round the ring ``hug`` if
+    given: its radius as a function of the lane frame's angle). Returns [(disc point, yaw, base point)] in the lane frame (yaw in it), [] when the
+    line passes clear."""
     cx, cy = tree_local
     # the normalised frame: travel along +x, the tree at the origin
-    way = bend(heading_sign * (base_v - cy), base_radius, fillet)
+    offset = heading_sign * (base_v - cy)
+    side = 1.0 if offset >= 0.0 else -1.0
+
+    def loop_radius(psi):   # an angle before the side's mirror and the lane's direction -> lane frame
+        return hug(np.arctan2(heading_sign * side * np.sin(psi), heading_sign * np.cos(psi)))
+
+    way = bend(offset, base_radius, fillet, loop_radius if hug is not None else None)
     out = []
     for (x, y), h in way:
         base = (cx + heading_sign * x, cy + heading_sign * y)

@@ -514,7 +514,7 @@ def lanes(area, angle, spacing):
     v_max = max(r[:, 1].max() for r in local)
     # Lines evenly spread, at most ``spacing`` apart, the outer ones half that inside: so the
     # strip between the last line and the lap around the area is never wider than a spacing.
-    n = max(1, int(math.ceil((v_max - v_min) / spacing - 1e-9)))
+    n = max(1, int(math.ceil((v_max - v_min) / spacing - 1e-6)))   # a width of n spacings (round-off aside): n lines
     step = (v_max - v_min) / n
     offsets = [v_min + step * (k + 0.5) for k in range(n)]
     lines = []
@@ -535,10 +535,19 @@ def lanes(area, angle, spacing):
 
 # --- 4. cells --------------------------------------------------------------------------------
 
-def decompose(lines):
-    """Boustrophedon cells: each a list of (v, t0, t1) lane segments on consecutive lines."""
+EXTENT_JUMP = 1.0   # [m] a lane end this far beyond or short of the one before starts a new cell
+
+
+def decompose(lines, jump=EXTENT_JUMP):
+    """Boustrophedon cells: each a list of (v, t0, t1) lane segments on consecutive lines. A cell
+    also ends where a lane's end jumps by more than ``jump`` from the one before (and by more
+    than three times the step before that, so an oblique edge's steady steps do not split): at
+    an inner corner of the lawn the zigzag would drive back along the longer lane's overhang to
+    reach the next one (8 m in ``garden_default``); as cells of their own the order search
+    joins them where they fit."""
     cells = []
     open_cells = {}  # index of a segment on the previous line -> its cell
+    prev_steps = {}  # index of a segment on the previous line -> how its ends moved from the one before
     prev_segs = []
     for v, segs in lines:
         overlaps = [[j for j, (a, b) in enumerate(prev_segs) if a < t1 and t0 < b] for t0, t1 in segs]
@@ -546,17 +555,23 @@ def decompose(lines):
         for ov in overlaps:
             for j in ov:
                 predecessors_count[j] = predecessors_count.get(j, 0) + 1
-        new_open = {}
+        new_open, new_steps = {}, {}
         for i, (t0, t1) in enumerate(segs):
             ov = overlaps[i]
-            if len(ov) == 1 and predecessors_count[ov[0]] == 1 and ov[0] in open_cells:
-                cell = open_cells[ov[0]]
-            else:
+            cell = None
+            if len(ov) == 1 and predecessors_count[ov[0]] == 1:
+                p0, p1 = prev_segs[ov[0]]
+                new_steps[i] = (abs(t0 - p0), abs(t1 - p1))
+                before = prev_steps.get(ov[0], (None, None))
+                abrupt = any(d > jump and (b is None or d > 3.0 * b) for d, b in zip(new_steps[i], before))
+                if ov[0] in open_cells and not abrupt:
+                    cell = open_cells[ov[0]]
+            if cell is None:
                 cell = []
                 cells.append(cell)
             cell.append((v, t0, t1))
             new_open[i] = cell
-        open_cells = new_open
+        open_cells, prev_steps = new_open, new_steps
         prev_segs = segs
     return cells
 
@@ -1281,14 +1296,14 @@ def _island_rings_as_laps(rings, lapped, islands, spacing):
 
 def _without_trees(rings, lapped, islands, trees, spacing):
     """(lap rings, inside of the last lap, island laps) with the trees' holes filled and their
-    rings but the hugging one dropped (the lanes bend round them), the other islands' holes
+    rings dropped (the lanes bend round them, one loops round), the other islands' holes
     handed to their rings (``_island_rings_as_laps``)."""
     if trees:
         holes = [t.hole for t in trees]
         rings = [r for r in rings if all(r is not h for h in holes)]
         lapped = union([lapped] + [Polygon(h) for h in holes])
-        islands = [lap for lap in islands if lap.ring == 0 or lap.hull is None
-                   or all(lap.hull.centroid.distance(Point(t.centre)) > 1e-6 for t in trees)]
+        islands = [lap for lap in islands
+                   if lap.hull is None or all(lap.hull.centroid.distance(Point(t.centre)) > 1e-6 for t in trees)]
     rings, lapped = _island_rings_as_laps(rings, lapped, islands, spacing)
     return rings, lapped, islands
 
@@ -1308,8 +1323,8 @@ def _lane_lines(ground, cutter: Cutter, spacing, params: PlannerParams):
 
 def _bends_along(a, b, trees, bends, angle, cutter: Cutter):
     """The bends of the lane from ``a`` to ``b`` (disc points in the lane frame) round the trees
-    it passes (``bends``: per tree {line offset: (circle radius, fillet radius)}): [(disc point,
-    yaw, kind)] in the map frame, in driving order; each bend's first point ends a stretch of
+    it passes (``bends``: per tree {line offset: (circle radius, fillet radius, the hugging ring
+    for the line that loops, else None)}): [(disc point, yaw, kind)] in the map frame, in driving order; each bend's first point ends a stretch of
     lane, the rest are its arc ("lap")."""
     sign = 1.0 if b[0] > a[0] else -1.0
     centres = [tuple(_rotate([t.centre], -angle)[0]) for t in trees]
@@ -1317,8 +1332,8 @@ def _bends_along(a, b, trees, bends, angle, cutter: Cutter):
                      if (a[0] - c[0]) * (b[0] - c[0]) < 0.0 and a[1] in bend), key=lambda t: sign * t[0][0])
     out = []
     for centre, bend in passed:
-        radius, fillet = bend[a[1]]
-        way = bend_on_lane(centre, a[1] - sign * cutter.y, sign, radius, fillet, cutter)
+        radius, fillet, hug = bend[a[1]]
+        way = bend_on_lane(centre, a[1] - sign * cutter.y, sign, radius, fillet, cutter, hug)
         for i, (disc, yaw, _) in enumerate(way):
             out.append((tuple(_rotate([disc], angle)[0]), yaw + angle, "lane" if i == 0 else "lap"))
     return out
@@ -1326,18 +1341,23 @@ def _bends_along(a, b, trees, bends, angle, cutter: Cutter):
 
 def _tree_bends(tree, lines, angle, spacing, cutter: Cutter, footprint: Footprint, base_check, disc_free, end_trim,
                 lead=1.0):
-    """{line offset: (circle radius, fillet radius)} for the lane lines near ``tree`` (lane
-    frame), or None if a line does not run on past the tree far enough for its bend (and its
+    """{line offset: (circle radius, fillet radius, hugging ring or None)} for the lane lines near
+    ``tree`` (lane frame; the line nearest it loops round it on the hugging ring: its radius as a
+    function of the lane frame's angle), or None if a line does not run on past the tree far enough for its bend (and its
     lanes' trimmed ends), or no circle of ``WIDENINGS`` with a fillet of ``FILLETS`` gives a bend
     that, driven either way, keeps base_link in the safety zone with the body's swept outline
     clear of every obstacle and the disc where the domain (without obstacles) lets it be; lines
     just beyond the bends are checked straight."""
     centre = tuple(_rotate([tree.centre], -angle)[0])
+    nearest = min((v for v, _ in lines), key=lambda v: abs(v - centre[1]), default=None)
+    if nearest is None or abs(nearest - centre[1]) >= tree.base_radius:
+        return None
     chosen = {}
     for v, segs in lines:
         if abs(v - centre[1]) >= tree.base_radius + max(WIDENINGS) + footprint.half_width + spacing:
             continue
         seg = [(t0, t1) for t0, t1 in segs if t0 < centre[0] < t1]
+        loop = (lambda theta: tree.hug_radius(theta + angle)) if v == nearest else None
         for radius, fillet in ((tree.base_radius + w, f) for w in WIDENINGS for f in FILLETS):
             span = reach(v - centre[1], radius, fillet) + lead
             if not seg:
@@ -1347,17 +1367,17 @@ def _tree_bends(tree, lines, angle, spacing, cutter: Cutter, footprint: Footprin
             t0, t1 = seg[0]
             if not (t0 + end_trim < centre[0] - span and centre[0] + span < t1 - end_trim):
                 return None
-            if all(_bend_clear(centre, radius, v, sign, span, fillet, cutter, footprint, base_check, disc_free, angle)
-                   for sign in (1.0, -1.0)):
-                chosen[v] = (radius, fillet)
+            if all(_bend_clear(centre, radius, v, sign, span, fillet, loop, cutter, footprint, base_check, disc_free,
+                               angle) for sign in (1.0, -1.0)):
+                chosen[v] = (radius, fillet, loop)
                 break
         else:
             return None
     return chosen
 
 
-def _bend_clear(centre, radius, v, sign, span, fillet, cutter, footprint, base_check, disc_free, angle):
-    way = bend_on_lane(centre, v - sign * cutter.y, sign, radius, fillet, cutter)
+def _bend_clear(centre, radius, v, sign, span, fillet, loop, cutter, footprint, base_check, disc_free, angle):
+    way = bend_on_lane(centre, v - sign * cutter.y, sign, radius, fillet, cutter, loop)
     ends = [(centre[0] - sign * span, v - sign * cutter.y), (centre[0] + sign * span, v - sign * cutter.y)]
     bases = [tuple(p) for p in _rotate(ends[:1] + [base for _, _, base in way] + ends[1:], angle)]
     return (all(base_check.sweep_ok(p, q, footprint) for p, q in zip(bases[:-1], bases[1:]))
@@ -1399,8 +1419,8 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     islands, islands_skipped = island_laps(obstacles, domain, zones_safety, cutter, footprint, spacing,
                                            params.body_clearance)
     base_check = _BaseCheck(zones_safety, obstacles if obstacles is not None else Polygon(), params.body_clearance)
-    # Small trees the lanes bend round (see detour.py): their hole and all rings but the hugging
-    # one go; a tree whose bends do not fit the lanes' direction is an island after all.
+    # Small trees the lanes bend round (see detour.py): their hole and rings go; a tree whose
+    # bends do not fit the lanes' direction is an island after all.
     trees = find_trees(obstacles, [r for r in rings if _signed_area(r) <= 0.0], zones_safety,
                        footprint.half_width + params.body_clearance)
     disc_free = prep(mow_domain(zones_safety, zones_cut, cutter, None, 0.0, params.tracking_margin))

@@ -169,6 +169,23 @@ def test_decompose_splits_around_an_island():
             assert v1 - v0 == pytest.approx(0.5)
 
 
+def test_decompose_ends_a_cell_where_the_lanes_get_much_shorter_at_an_inner_corner():
+    """An L: the lines below the corner span the whole width, those above only the arm; the
+    zigzag would drive the long lane's overhang back to the arm, so the arm is a cell of its own."""
+    area = Polygon([(0, 0), (10, 0), (10, 3), (4, 3), (4, 8), (0, 8)])
+    cells = decompose(lanes(area, 0.0, 0.5))
+    assert len(cells) == 2
+    assert all(t1 - t0 > 9.0 for _, t0, t1 in cells[0]) and all(t1 - t0 < 4.5 for _, t0, t1 in cells[1])
+
+
+def test_decompose_keeps_an_oblique_edge_steady_steps_in_one_cell():
+    """A parallelogram at a shallow angle: every lane's ends step by more than the jump, evenly;
+    at most the first line is a cell of its own (nothing before it to tell a slope)."""
+    area = Polygon([(0, 0), (10, 0), (25, 3), (15, 3)])   # the ends step 1.25 m a line
+    cells = decompose(lanes(area, 0.0, 0.25))
+    assert len(cells) <= 2 and max(len(c) for c in cells) >= 11
+
+
 def test_router_goes_around_a_wall():
     area = Polygon([(0, 0), (10, 0), (10, 10), (0, 10)], [[(4, 1), (6, 1), (6, 9.5), (4, 9.5)]])  # a wall
     router = TransitRouter(area, 0.1)
