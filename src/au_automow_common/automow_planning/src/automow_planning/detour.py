@@ -51,10 +51,11 @@ class Tree:
         return np.interp(np.mod(theta, 2 * math.pi), self.hug_angles, self.hug_radii, period=2 * math.pi)
 
 
-def find_trees(obstacles, holes, safety, side, max_radius=TREE_RADIUS, margin=0.01):
+def find_trees(obstacles, holes, safety, side, hole_reach, max_radius=TREE_RADIUS, margin=0.01):
     """The islands among ``obstacles`` (obstacles the body, ``side`` wide, cannot pass between
     are one) lying inside ``safety`` whose outline is within ``max_radius`` of its centre and
-    whose domain hole (one of the ring lists ``holes``) holds nothing else."""
+    whose domain hole (one of the ring lists ``holes``) is its own: it holds no other obstacle
+    and lies within ``hole_reach`` of the outline (a hole merged with a no-go area's is not)."""
     if obstacles is None or obstacles.is_empty:
         return []
     trees = []
@@ -67,7 +68,8 @@ def find_trees(obstacles, holes, safety, side, max_radius=TREE_RADIUS, margin=0.
         if radius > max_radius:
             continue
         around = [h for h in holes if Polygon(h).contains(hull)]
-        if len(around) != 1 or not obstacles.intersection(Polygon(around[0])).within(group):
+        if (len(around) != 1 or not obstacles.intersection(Polygon(around[0])).within(group)
+                or not Polygon(around[0]).within(grow(hull, hole_reach))):
             continue
         ring = np.asarray(grow(hull, side + margin / 2).exterior.coords)[:-1] - (c.x, c.y)
         angles = np.mod(np.arctan2(ring[:, 1], ring[:, 0]), 2 * math.pi)

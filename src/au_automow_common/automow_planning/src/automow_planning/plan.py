@@ -1422,7 +1422,8 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     # Small trees the lanes bend round (see detour.py): their hole and rings go; a tree whose
     # bends do not fit the lanes' direction is an island after all.
     trees = find_trees(obstacles, [r for r in rings if _signed_area(r) <= 0.0], zones_safety,
-                       footprint.half_width + params.body_clearance)
+                       footprint.half_width + params.body_clearance,
+                       footprint.turn_radius + params.body_clearance + cutter.offset + 0.05)
     disc_free = prep(mow_domain(zones_safety, zones_cut, cutter, None, 0.0, params.tracking_margin))
     while True:
         ground = _without_trees(rings, lapped, islands, trees, spacing)

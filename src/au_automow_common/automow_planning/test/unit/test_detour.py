@@ -3,7 +3,7 @@ import math
 
 import numpy as np
 import pytest
-from shapely.geometry import LineString, Point
+from shapely.geometry import LineString, Point, Polygon
 
 from automow_maps.geometry import grow, shrink
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
@@ -82,3 +82,23 @@ def test_a_trunk_bigger_than_a_tree_still_splits_the_lanes():
     zones, obstacles = _lawn_with_trunk(radius=0.4)
     plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), obstacles=obstacles, start=(1.0, 1.0))
     assert plan.trees == 0 and plan.n_cells >= 3
+
+
+def test_a_trunk_whose_bends_do_not_fit_keeps_its_rings():
+    # 1.9 m from the west edge the trunk's hole is its own, but the lanes beside it begin too
+    # near it for a bend and its lead: the lanes end at its hole and its rings are driven.
+    zones, obstacles = _lawn_with_trunk(cx=1.9)
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), obstacles=obstacles, start=(1.0, 1.0))
+    assert plan.trees == 0 and plan.islands >= 2
+    assert body_conflicts(plan.waypoints, obstacles, FOOTPRINT, PlannerParams().body_clearance) == []
+
+
+def test_a_trunk_sharing_its_hole_with_a_no_go_area_is_no_tree_to_bend_round():
+    # The bed beside the trunk merges their holes in the domain: filling the hole for the bends
+    # would let the lanes run across the bed.
+    bed = [(4.8, 2.0), (6.0, 2.0), (6.0, 3.2), (4.8, 3.2)]
+    _, obstacles = _lawn_with_trunk()
+    zones = compute_zones(Perimeter(lawns=[[(0, 0), (8, 0), (8, 5), (0, 5)]], no_go=[bed]), ZoneParams())
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, PlannerParams(), obstacles=obstacles, start=(1.0, 1.0))
+    assert plan.trees == 0
+    assert LineString(plan.disc_path).distance(Polygon(bed)) >= CUTTER.radius + ZoneParams().cut_offset - 1e-6
