@@ -7,7 +7,11 @@ path_planner:
   # 207 -> 284 m, with max_position_variance 0.04 -> 0.09 and move_base's back-off fix).
   overlap: 0.10
   perimeter_laps: 1
-  body_clearance: 0.05        # robot outline to an occupied map cell [m]
+  # robot outline to an occupied map cell [m]. 0.15, not the code's 0.05, for move_base: on a
+  # ring 0.05 m off the SLAM map's cherry tree its local planner found every trajectory colliding
+  # with the tree as the live scans saw it (56 stuck recoveries, then amcl lost the robot 1.8 m ->
+  # 7 m: session 7's demo 2); a plan of that map covers 96.4 % of its cut area (0.05: 97.7 %).
+  body_clearance: 0.15
   goal_timeout: 30.0          # [s] plus goal_timeout_per_metre of the distance
   goal_timeout_per_metre: 10.0
   retries: 1
