@@ -35,9 +35,10 @@ WIDENINGS = (0.1, 0.15, 0.2, 0.25)   # [m] the bend's circle beyond the hugging 
 @dataclass(frozen=True, eq=False)
 class Tree:
     """A small island the lanes bend round: its centre, the radius of a base_link circle round
-    it with the body's side ``body_clearance`` off its outline, its outline, the domain's hole
-    round it (the lap ring that the bends replace), and the hugging ring (the body's side just
-    that far off the outline) in polar form about the centre: angles (ascending) and radii."""
+    it with the body's side ``body_clearance`` off its outline everywhere, its outline, the
+    domain's hole round it (the lap ring that the bends replace), and the hugging ring
+    (base_link with the body's side ``body_clearance`` off the outline itself, as island ring 0)
+    in polar form about the centre: angles (ascending) and radii."""
 
     centre: tuple
     base_radius: float
