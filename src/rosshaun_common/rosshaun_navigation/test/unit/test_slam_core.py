@@ -156,6 +156,36 @@ def test_map_update_marks_walls_free_space_and_leaves_the_rest_unknown():
     assert not grid.in_bounds(c, r) or grid.data[r, c] == -1
 
 
+def test_free_margin_stops_free_space_short_of_the_endpoint():
+    ranges = np.full(ANGLES.size, 2.0)
+    for margin, last in ((0.0, 2.0 - 0.025), (0.1, 2.0 - 0.1)):
+        params = SlamParams(maxUrange=4.0, freeMargin=margin)
+        usable, max_range = params.usable_range(MAX_RANGE)
+        scan = prepare_scan(ranges, ANGLES[0], ANGLES[1] - ANGLES[0], 0.05, MAX_RANGE, np.zeros(3), usable, max_range,
+                            params.delta, free_margin=params.freeMargin)
+        reach = np.hypot(scan.free_points[:, 0], scan.free_points[:, 1])
+        assert last - params.delta < reach.max() < last
+        np.testing.assert_allclose(np.hypot(scan.hit_points[:, 0], scan.hit_points[:, 1]), 2.0)
+
+
+def test_free_margin_keeps_the_near_side_of_a_surfaces_endpoint_band():
+    # one direction, ranges spread over five cells (x 1.90-2.15) as a noisy sensor's endpoints on
+    # one surface: without a margin the beams that end long clear the band's near cells
+    ranges = np.tile([1.912, 1.962, 2.012, 2.062, 2.112], 20)
+    band = {}
+    for margin in (0.0, 0.1):
+        params = SlamParams(maxUrange=4.0, freeMargin=margin)
+        usable, max_range = params.usable_range(MAX_RANGE)
+        scan = prepare_scan(ranges, 0.0, 0.0, 0.05, MAX_RANGE, np.zeros(3), usable, max_range, params.delta,
+                            free_margin=params.freeMargin)
+        particle = Particle(np.zeros(3), TileMap(params.delta))
+        GridSlam(params)._register(particle, scan)
+        grid = particle.map.to_occupancy(params.occ_thresh)
+        band[margin] = [int(grid.data[grid.world_to_cell(x, 0.01)[::-1]]) for x in (1.925, 1.975, 2.025, 2.075, 2.125)]
+    assert band[0.0] == [0, 0, 100, 100, 100]  # hits/visits 0.2, 0.25: free
+    assert band[0.1] == [0, 100, 100, 100, 100]
+
+
 def test_max_range_beams_mark_free_space_up_to_max_urange():
     params = SlamParams(maxUrange=3.0, maxRange=MAX_RANGE)
     ranges = np.full(ANGLES.size, np.inf)

@@ -49,6 +49,7 @@ SPEC = {
     "occ_thresh": _p(0.25, "", 0.0, 1.0, "published cell is occupied when hits/visits exceeds this"),
     "matchThreshold": _p(0.0, "", 0.0, 1.0, "scan matcher: a cell is an obstacle to match against when hits/visits exceeds this (and it was hit matchMinimumHits times). Below occ_thresh on purpose: beams that end a little long or graze a wall count visits in its band of cells, unevenly along it, and matching against the thinned band bends the map (a straight fence seen by the 3sd scanner drifted 0.35 deg per scan at 0.25)"),
     "matchMinimumHits": _p(2, "", 1, None, "scan matcher: a cell is an obstacle to match against only after this many hits, so a single stray echo or one scan mapped at a wrong pose does not attract later scans"),
+    "freeMargin": _p(0.0, "m", 0.0, None, "map update: a beam that hits an obstacle marks free space only up to this far before its endpoint (never closer than half a cell, gmapping's rule and the default 0): about the range noise, so beams ending a little long do not clear the cells where other beams' endpoints on the same surface fall (a thin tree trunk seen from all round, whose hits/visits otherwise stays under occ_thresh)"),
     "occMinimumHits": _p(1, "", 1, None, "published map: a cell is occupied only after this many hits (and hits/visits above occ_thresh); 1 is gmapping's rule, 2 keeps single stray echoes and single misplaced endpoints out of the map"),
     "minimumMatchedBeams": _p(10, "", 0, None, "fewer endpoints near mapped obstacles than this: the scan is not matched, the particle follows odometry (open lawn)"),
     "seed": _p(0, "", 0, None, "random seed of the filter (reproducible runs)"),
@@ -89,6 +90,7 @@ class SlamParams:
     occ_thresh: float = 0.25
     matchThreshold: float = 0.0
     matchMinimumHits: int = 2
+    freeMargin: float = 0.0
     occMinimumHits: int = 1
     minimumMatchedBeams: int = 10
     seed: int = 0

@@ -110,7 +110,7 @@ class GridSlam:
                 return False
         usable, max_range = self.p.usable_range(range_max)
         scan = prepare_scan(ranges, angle_min, angle_increment, range_min, range_max, self.laser_pose,
-                            usable, max_range, self.p.delta, self.p.lskip)
+                            usable, max_range, self.p.delta, self.p.lskip, self.p.freeMargin)
         if not self.particles:
             self.particles = [Particle(odom_pose.copy(), TileMap(self.p.delta)) for _ in range(self.p.particles)]
         else:

@@ -23,9 +23,10 @@ class PreparedScan:
 
 
 def prepare_scan(ranges, angle_min, angle_increment, range_min, range_max, laser_pose,
-                 usable_range, max_range, resolution, lskip=0) -> PreparedScan:
+                 usable_range, max_range, resolution, lskip=0, free_margin=0.0) -> PreparedScan:
     """``laser_pose`` is the laser's (x, y, yaw) in base_link; an upside-down laser is expressed by
-    a negative ``angle_increment`` (and mirrored ``angle_min``) by the caller."""
+    a negative ``angle_increment`` (and mirrored ``angle_min``) by the caller. A beam that hits
+    marks free space up to ``free_margin`` (at least half a cell) before its endpoint."""
     r = np.asarray(ranges, dtype=float)
     angles = angle_min + angle_increment * np.arange(r.size)
     with np.errstate(invalid="ignore"):
@@ -41,10 +42,11 @@ def prepare_scan(ranges, angle_min, angle_increment, range_min, range_max, laser
     match_local = hit_local[:: lskip + 1]
 
     # Free samples every cell length (as many cells as a Bresenham line visits) from the laser
-    # to half a cell before the endpoint (to the end for beams without an obstacle), so no
-    # sample falls in the obstacle's own cell.
+    # to half a cell (or free_margin) before the endpoint (to the end for beams without an
+    # obstacle), so no sample falls in the obstacle's own cell, and with a margin as wide as the
+    # range noise, none in the cells where the same surface's other endpoints fall.
     step = resolution
-    end = np.where(hit, length - 0.5 * resolution, length)
+    end = np.where(hit, length - max(0.5 * resolution, free_margin), length)
     counts = np.where(informative, np.ceil(np.maximum(end, 0.0) / step), 0).astype(np.int64)
     total = int(counts.sum())
     beam = np.repeat(np.arange(r.size), counts)
