@@ -18,3 +18,9 @@ ogain: 8.0
 # occMinimumHits 2: a cell is published occupied only after two hits, so single stray echoes
 # (grass, a droplet) and single misplaced endpoints stay out of the map amcl later matches against.
 occMinimumHits: 2
+# freeMargin 0.1: a beam that hits marks free space only up to 0.1 m before its endpoint, so the
+# smeared endpoints round a thin trunk are not cleared by the neighbouring beams that pass it.
+# bench/slam's garden (seeds 0-2, occMinimumHits 2): trunk outline cells mapped about half again
+# as often (0.31 -> 0.46 with occMinimumHits 1), precision 0.407 -> 0.400. A trunk missing from
+# the map let a lane run into the cherry tree and amcl lose the robot (session 7's demo run 3).
+freeMargin: 0.1
