@@ -18,11 +18,12 @@
     <arg name="joystick" value="false"/>
   </include>
   <!-- The operator drives round the flower bed and the pond 0.6 m off their edges
-       (mapping_drive's ~island_offset); field_mapper saves those loops 0.3 m further in, keeping
-       0.3 m of that distance for the pose's error. Saved as the loops themselves, the zones'
-       margins came on top of the 0.6 m and closed the passage between the pond and the shrub
-       (a plan of session 6's run 4 map: 93.9 % of its cut area; 0.2-0.4 m inset: 95.7-95.9 %). -->
-  <param name="field_mapper/no_go_inset" value="0.3"/>
+       (mapping_drive's ~island_offset) and field_mapper saves those loops as they are
+       (field_mapper/no_go_inset 0). Saved 0.3 m inside the loops, the plan reached the lawn
+       between the pond and the shrub (a plan of session 6's run 4 map: 93.9 -> 95.9 % of its cut
+       area), but the mower came as close to the flower bed as the zones' margins allow and, with
+       amcl 0.1-0.3 m off, met its border stones (below the scan plane) and was lost (session 7's
+       demo run 4). -->
   <node pkg="rosshaun_bringup" type="mapping_drive" name="mapping_drive" output="screen">
     <param name="world" value="$(arg world)"/>
   </node>
