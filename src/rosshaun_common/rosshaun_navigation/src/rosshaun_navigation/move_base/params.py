@@ -117,6 +117,8 @@ class CostmapParams:
     range_confirm_window: float = 0.1         # m; how close those echoes must agree (droplet echoes do not)
     update_frequency: float = 5.0             # Hz; rate the costmap is re-inflated and published
     publish_frequency: float = 1.0            # Hz; rate the costmap is published for rviz
+    keepout_topic: str = ""                   # nav_msgs/OccupancyGrid mask (latched; Nav2's keepout filter): where it holds keepout_threshold or more the robot's centre may not go; "" = no mask
+    keepout_threshold: int = 50               # mask value (0..100) from which a cell is kept out; unknown (-1) cells are not
 
     @classmethod
     def from_params(cls, get, prefix="~costmap/"):
@@ -129,6 +131,7 @@ class CostmapParams:
             "range_explained_window": _NONNEG,
             "range_confirmations": (lambda v: v >= 1, "must be >= 1"),
             "update_frequency": _POS, "publish_frequency": _NONNEG,
+            "keepout_threshold": (lambda v: 1 <= v <= 100, "must be in 1..100"),
         })
 
 
