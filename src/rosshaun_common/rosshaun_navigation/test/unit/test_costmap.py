@@ -240,3 +240,67 @@ def test_published_values_follow_costmap_2d_translation():
     values = set(np.unique(grid.data).tolist())
     assert 100 in values and 99 in values and 0 in values
     assert max(values) == 100 and min(values) >= 0
+
+
+def _keepout_square(x0, y0, x1, y1, resolution=0.1, extent=(-2.0, -2.0, 4.0, 4.0)):
+    """A keepout mask (its own grid, coarser than the costmap's) closing [x0, x1] x [y0, y1]."""
+    ox, oy, w, h = extent
+    mask = OccupancyMap.empty(int(w / resolution), int(h / resolution), resolution, (ox, oy, 0.0), value=0)
+    cols = np.arange(mask.width)
+    rows = np.arange(mask.height)
+    cx = ox + (cols + 0.5) * resolution
+    cy = oy + (rows + 0.5) * resolution
+    mask.data[np.ix_((cy >= y0) & (cy <= y1), (cx >= x0) & (cx <= x1))] = 100
+    return mask
+
+
+def test_keepout_closes_cells_to_the_centre_but_is_no_obstacle():
+    cm = _costmap()
+    cm.set_keepout(_keepout_square(0.5, 0.5, 1.0, 1.0))
+    cm.update()
+    assert cm.cost_at(0.75, 0.75)[()] == INSCRIBED
+    assert cm.cost_at(0.25, 0.75)[()] == 0              # no inflation around it
+    assert not (cm.costs == LETHAL).any()
+    assert not cm.footprint_collides([[0.75, 0.75, 0.0]])[0]
+
+
+def test_keepout_survives_clearing_and_closes_unknown_cells():
+    grid = _open_field()
+    grid.data[50:56, 50:56] = -1                        # unknown around (0.65, 0.65)
+    cm = _costmap(grid, track_unknown_space=True)
+    cm.set_keepout(_keepout_square(0.5, 0.5, 1.0, 1.0))
+    cm.clear_obstacles()
+    cm.update()
+    assert cm.cost_at(0.62, 0.62)[()] == INSCRIBED
+    assert cm.static_only().cost_at(0.75, 0.75)[()] == INSCRIBED
+
+
+def test_keepout_threshold_and_cells_off_the_mask():
+    mask = _keepout_square(0.5, 0.5, 1.0, 1.0, extent=(0.0, 0.0, 1.5, 1.5))
+    mask.data[mask.data == 100] = 40
+    mask.data[0, 0] = -1
+    low = _costmap(keepout_threshold=40)
+    low.set_keepout(mask)
+    low.update()
+    assert low.cost_at(0.75, 0.75)[()] == INSCRIBED
+    assert low.cost_at(0.05, 0.05)[()] == 0             # unknown mask cell: not kept out
+    assert low.cost_at(-1.0, -1.0)[()] == 0             # off the mask: not kept out
+    high = _costmap()
+    high.set_keepout(mask)
+    high.update()
+    assert high.cost_at(0.75, 0.75)[()] == 0
+
+
+def test_rolling_window_resamples_the_keepout_as_it_moves():
+    params = CostmapParams(rolling_window=True, width=2.0, height=2.0, static_map=False)
+    cm = Costmap(params, Footprint.circle(0.2))
+    cm.set_keepout(_keepout_square(2.5, 2.5, 3.0, 3.0, extent=(-2.0, -2.0, 8.0, 8.0)))
+    cm.update_origin(0.0, 0.0)
+    cm.update()
+    assert not (cm.costs == INSCRIBED).any()
+    cm.update_origin(2.5, 2.5)
+    cm.update()
+    assert cm.cost_at(2.75, 2.75)[()] == INSCRIBED
+    cm.set_keepout(None)
+    cm.update()
+    assert not (cm.costs == INSCRIBED).any()

@@ -142,3 +142,19 @@ def test_robot_in_inflated_zone_can_still_leave_it():
     plan = GlobalPlanner(PlannerParams()).make_plan(cm, start, (0.3, 1.5, 0.0))
     assert plan.poses[-1, 0] == pytest.approx(0.3)
     assert cm.cost_at(*start)[()] != LETHAL
+
+
+def test_plan_goes_round_a_keepout_area_and_out_of_it():
+    occupancy = np.zeros((30, 30), np.int8)
+    cm = _costmap(occupancy, robot_radius=0.15)
+    mask = OccupancyMap(np.zeros((30, 30), np.int8), RES, (0.0, 0.0, 0.0))
+    mask.data[5:25, 10:20] = 100                        # x 1.0-2.0, y 0.5-2.5 closed to the centre
+    cm.set_keepout(mask)
+    cm.update()
+    plan = GlobalPlanner(PlannerParams()).make_plan(cm, (0.5, 1.5), (2.5, 1.5, 0.0))
+    centre_costs = cm.cost_at(plan.poses[1:-1, 0], plan.poses[1:-1, 1])
+    assert (centre_costs < INSCRIBED).all()
+    assert plan.poses[:, 1].max() > 2.5 or plan.poses[:, 1].min() < 0.5
+    # a start whose estimate strayed 0.1 m into the keepout still gets a plan out of it
+    out = GlobalPlanner(PlannerParams()).make_plan(cm, (1.05, 1.5), (0.5, 1.5, 0.0))
+    assert out.poses[-1, 0] == pytest.approx(0.5)

@@ -8,6 +8,12 @@ collision), 254 lethal, 255 no information. ``costs[row, col]`` uses the same ce
 A global costmap takes the map's size and resolution; a rolling window (``rolling_window``) of
 ``width`` x ``height`` metres follows the robot, keeping what its obstacle layers have seen as it
 moves. Obstacles clear when a ray or an SRF02 cone passes through free space again.
+
+A keepout mask (Nav2's keepout filter, here from field_publisher's ``field/keepout``) closes its
+cells to the robot's centre: they cost at least INSCRIBED whatever the other layers say, unknown
+included, and are never cleared. They are no obstacle: the footprint may overlap them, so the
+robot passes along a no-go area's edge, and the global planner lets a robot whose estimate strayed
+in leave (the start's inscribed radius is open to it, as after a bumper contact).
 """
 import math
 from dataclasses import dataclass
@@ -144,6 +150,7 @@ class Costmap:
         self.params = params
         self.footprint = footprint
         self._map = None
+        self._keepout_mask = None
         if params.rolling_window:
             self.resolution = params.resolution
             self.width = int(round(params.width / self.resolution))
@@ -168,6 +175,7 @@ class Costmap:
         self.proximity = np.zeros(shape, np.uint8)
         self.seen = np.zeros(shape, bool)
         self.hit_once = np.zeros(shape, bool)   # far scan hits waiting for a second scan to confirm them
+        self.keepout = self._sample_keepout()
         self.costs = self.static.copy()
 
     def set_static_map(self, grid: OccupancyMap):
@@ -184,6 +192,24 @@ class Costmap:
         self._allocate()
         if self.params.static_map:
             self.static = self._static_costs(grid.data)
+
+    def set_keepout(self, mask: Optional[OccupancyMap]):
+        """Use ``mask`` (cells >= ``keepout_threshold`` kept out; cells off the mask and unknown
+        ones are not) from the next ``update()``; None removes it."""
+        self._keepout_mask = mask
+        self.keepout = self._sample_keepout()
+
+    def _sample_keepout(self):
+        shape = (self.height, self.width)
+        if self._keepout_mask is None:
+            return np.zeros(shape, bool)
+        rows, cols = np.mgrid[0:self.height, 0:self.width]
+        xs, ys = self.cell_to_world(cols, rows)
+        mc, mr = self._keepout_mask.world_to_cell(xs, ys)
+        inside = self._keepout_mask.in_bounds(mc, mr)
+        keepout = np.zeros(shape, bool)
+        keepout[inside] = self._keepout_mask.data[mr[inside], mc[inside]] >= self.params.keepout_threshold
+        return keepout
 
     def _static_costs(self, occupancy):
         unknown_value = NO_INFORMATION if self.params.track_unknown_space else FREE_SPACE
@@ -227,6 +253,7 @@ class Costmap:
         for name, fill in (("obstacles", 0), ("proximity", 0), ("seen", False), ("hit_once", False)):
             setattr(self, name, _shift(getattr(self, name), dr, dc, fill))
         self.origin = new_origin
+        self.keepout = self._sample_keepout()
         if self._map is not None:
             self._fill_static_window()
         else:
@@ -384,8 +411,11 @@ class Costmap:
             self.distance = ndimage.distance_transform_edt(~lethal, sampling=self.resolution)
         else:
             self.distance = np.full(combined.shape, np.inf)
-        self.costs = inflate(combined, self.resolution, self.footprint.inscribed_radius, p.inflation_radius,
-                             p.cost_scaling_factor, self.distance)
+        costs = inflate(combined, self.resolution, self.footprint.inscribed_radius, p.inflation_radius,
+                        p.cost_scaling_factor, self.distance)
+        closed = self.keepout & ((costs < INSCRIBED) | (costs == NO_INFORMATION))
+        costs[closed] = INSCRIBED
+        self.costs = costs
         return self.costs
 
     def static_only(self) -> "Costmap":
