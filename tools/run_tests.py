@@ -14,6 +14,7 @@ failed or errored, or when no test ran at all.
 import argparse
 import glob
 import os
+import signal
 import subprocess
 import sys
 import time
@@ -59,14 +60,24 @@ def rel(path):
     return os.path.relpath(path, ROOT)
 
 
-def run(cmd, log_path, timeout, env=None):
+def run(cmd, log_path, timeout, env=None, shutdown_grace=30.0):
+    """Run one suite. On timeout it gets SIGINT first: rostest then shuts down the nodes it
+    launched (each in a session of its own, so killing rostest alone would leave them running
+    and loading the machine for the suites after it), and SIGKILL only after shutdown_grace."""
     start = time.monotonic()
     with open(log_path, "w") as log:
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=ROOT, env=env)
         try:
-            proc = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, timeout=timeout, cwd=ROOT, env=env)
-            code = proc.returncode
+            code = proc.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
             log.write(f"\n*** timed out after {timeout} s\n")
+            log.flush()
+            proc.send_signal(signal.SIGINT)
+            try:
+                proc.wait(timeout=shutdown_grace)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
             code = -1
     return code, time.monotonic() - start
 
