@@ -57,7 +57,7 @@ from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_planning.blade import BladeInterlock, BladeParams, disc_centre
 from automow_planning.plan import Cutter, Footprint, PlannerParams, cuttable_area, obstacles_from_map, plan_mow
 from rosshaun_description.dimensions import load_dimensions
-from rosshaun_navigation.move_base.params import LocalPlannerParams
+from rosshaun_navigation.move_base.params import LocalPlannerParams, MoveBaseParams
 from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 from rosshaun_sim.simulation import SimConfig, Simulation
 from rosshaun_sim.world import Pose2D, load_world
@@ -65,6 +65,7 @@ from rosshaun_sim.world import Pose2D, load_world
 # The follower keeps to move_base's configured limits (its local planner's defaults)
 _LIMITS = LocalPlannerParams()
 CRUISE = _LIMITS.max_vel_x           # [m/s] follower's straight-line speed
+REVERSE_SPEED = MoveBaseParams().straight_reverse_speed   # [m/s] backing out of a spur
 TURN_RATE = _LIMITS.max_vel_theta    # [rad/s] largest in-place / steering yaw rate
 PHYSICS_DT = 0.02     # [s] the simulator's largest allowed step, to keep the bench short
 RELAY_LATENCY = 0.1   # [s] cutter_control's decision to the blade relay switching
@@ -220,13 +221,17 @@ def _segments(waypoints):
     d = np.diff(pts, axis=0)
     headings = np.arctan2(d[:, 1], d[:, 0])
     lengths = np.hypot(d[:, 0], d[:, 1])
-    turns = np.array([angle_diff(b, a) for a, b in zip(headings[:-1], headings[1:])])
-    stop = np.abs(turns) > CORNER   # stop[k]: at the vertex between segment k and k + 1
+    backwards = np.array([k == "reverse" for k in kinds], bool)
+    # the way the robot faces: on a leg backed up (a spur's way out), against the way it goes
+    facing = np.where(backwards, headings + math.pi, headings)
+    turns = np.array([angle_diff(b, a) for a, b in zip(facing[:-1], facing[1:])])
+    # stop[k]: at the vertex between segment k and k + 1 (also where the robot changes direction)
+    stop = (np.abs(turns) > CORNER) | (backwards[:-1] != backwards[1:])
     smooth = np.where(stop, 0.0, turns)
     curvature = np.zeros(len(lengths))
     curvature[:-1] += 0.5 * smooth / lengths[:-1]
     curvature[1:] += 0.5 * smooth / lengths[1:]
-    return pts, headings, lengths, curvature, stop, kinds
+    return pts, headings, lengths, curvature, stop, kinds, backwards
 
 
 def _turn_in_place(sim, target, deadline, spent):
@@ -258,12 +263,17 @@ def follow(sim, waypoints, max_time, spent=None):
     spent = {} if spent is None else spent
     # move_base takes the robot from wherever it stands to the first waypoint: straight, here
     p = sim.robot.pose
-    pts, headings, lengths, curvature, stop, kinds = _segments([SimpleNamespace(x=p.x, y=p.y)] + list(waypoints))
+    pts, headings, lengths, curvature, stop, kinds, backwards = _segments([SimpleNamespace(x=p.x, y=p.y)]
+                                                                          + list(waypoints))
     given_up = 0
     n = len(lengths)
     j = 0
     while j < n and sim.time < max_time:
-        if not _turn_in_place(sim, headings[j], min(max_time, sim.time + 30.0), spent):
+        # a stretch is driven one way (a leg backed up facing its start, as move_base's straight
+        # reverse does at its straight_reverse_speed)
+        back = bool(backwards[j])
+        sign = -1.0 if back else 1.0
+        if not _turn_in_place(sim, headings[j] + (math.pi if back else 0.0), min(max_time, sim.time + 30.0), spent):
             given_up += 1
         # the stretch: segments j..k, k the last before a stop (or the end)
         k = j
@@ -272,7 +282,8 @@ def follow(sim, waypoints, max_time, spent=None):
         stretch = float(lengths[j:k + 1].sum())
         deadline = min(max_time, sim.time + 30.0 + 10.0 * stretch)
         seg = j
-        v = max(0.0, sim.robot.v)
+        v = max(0.0, sign * sim.robot.v)
+        cruise = REVERSE_SPEED if back else CRUISE
         while True:
             if sim.time >= deadline:
                 given_up += 1
@@ -292,7 +303,7 @@ def follow(sim, waypoints, max_time, spent=None):
             if remaining < 0.01:
                 break
             kappa = curvature[seg]
-            v_target = min(CRUISE, math.sqrt(2.0 * ACCEL * remaining) + 0.02)
+            v_target = min(cruise, math.sqrt(2.0 * ACCEL * remaining) + 0.02)
             # brake in time (within ACCEL) for the arcs ahead, as for the stop at the end
             ahead = max(0.0, length - along)
             for m in range(seg, k + 1):
@@ -304,9 +315,11 @@ def follow(sim, waypoints, max_time, spent=None):
                 if m > seg:
                     ahead += lengths[m]
             v = min(v_target, v + ACCEL * sim.config.physics_dt)
-            omega = v * kappa + K_HEADING * angle_diff(h, p.yaw) - K_LATERAL * v * lateral
+            # backing up: the same feedback about the way the robot faces, with v < 0 (stable alike)
+            omega = (sign * v * kappa + K_HEADING * angle_diff(h + (math.pi if back else 0.0), p.yaw)
+                     - K_LATERAL * v * lateral)
             omega = max(-TURN_RATE, min(TURN_RATE, omega))
-            sim.set_wheel_speeds(*wheel_speeds(v, omega, dims))
+            sim.set_wheel_speeds(*wheel_speeds(sign * v, omega, dims))
             sim.step()
             spent[kinds[seg]] = spent.get(kinds[seg], 0.0) + sim.config.physics_dt
         sim.set_wheel_speeds(0.0, 0.0)

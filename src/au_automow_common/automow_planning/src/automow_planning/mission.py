@@ -24,7 +24,8 @@ class Goal(NamedTuple):
 
 def select_goals(waypoints, min_spacing=0.4, corner=0.5):
     """The plan's waypoints thinned to move_base goals: every stop (a heading change over
-    ``corner`` rad, a turn in place on the spot, the end) and every lane end are kept; on smooth
+    ``corner`` rad, a turn in place on the spot, the end, the end of a leg backed up) and every
+    lane end are kept; on smooth
     stretches one point each ``min_spacing`` metres of path, enough for the global planner to
     follow the plan's arcs instead of cutting them. Lane interiors carry no points at all."""
     goals = []
@@ -47,6 +48,8 @@ def select_goals(waypoints, min_spacing=0.4, corner=0.5):
                 h_in = math.atan2(wp.y - prev.y, wp.x - prev.x)
                 h_out = math.atan2(nxt.y - wp.y, nxt.x - wp.x)
                 stop = abs(math.atan2(math.sin(h_out - h_in), math.cos(h_out - h_in))) > corner
+        # a spur's end and the point it is backed out to (spur.py) are reached, never chained
+        stop = stop or wp.kind == "reverse"
         lane_end = wp.kind == "lane"
         if stop or lane_end or travelled >= min_spacing:
             if goals and not stop and not lane_end and _same_pose(goals[-1].waypoint, wp):

@@ -37,6 +37,7 @@ from shapely.prepared import prep
 
 from automow_maps.geometry import contains_points, grow, polygons_of, rings_of, shrink, union
 from automow_planning.detour import FILLETS, WIDENINGS, bend_on_lane, find_trees, reach
+from automow_planning.spur import order_spurs, plan_spurs, uncut_patches
 from rosshaun_description.dimensions import load_dimensions
 
 # Safety margin kept from the domain's edge by everything the planner emits, against round-off.
@@ -83,11 +84,14 @@ class PlannerParams:
     transit_resolution: float = 0.10  # ~transit_resolution [m]: grid of the transit router
     simplify_tolerance: float = 0.001  # ~simplify_tolerance [m]: lap rings thinned to this
     tracking_margin: float = 0.001     # ~tracking_margin [m]: disc kept this far inside the cut area
+    spur_min_area: float = 0.02        # ~spur_min_area [m^2]: a spur (driven in, backed out) cuts at least this; 0: none
+    spur_max_length: float = 3.0       # ~spur_max_length [m]: longest spur (move_base reverses at most its straight_reverse_max_distance)
 
     _RANGES = {
         "overlap": (0.0, 1.0), "perimeter_laps": (0, 20), "body_clearance": (0.0, 2.0),
         "occupied_threshold": (1, 100), "angle_step_deg": (0.5, 90.0), "turn_cost_m": (0.0, 100.0),
         "transit_resolution": (0.01, 1.0), "simplify_tolerance": (0.0, 0.5), "tracking_margin": (0.0, 0.5),
+        "spur_min_area": (0.0, 100.0), "spur_max_length": (0.1, 20.0),
     }
 
     @classmethod
@@ -170,6 +174,7 @@ class Plan:
     ways_back: List[float] = field(default_factory=list)  # [m] each way back out of a dead end
     fill_passes: int = 0                   # passes over gaps the plan's swaths left (see _gap_fill)
     trees: int = 0                         # small trees the lanes bend round (see detour.py)
+    spurs: int = 0                         # straight lanes driven in and backed out (see spur.py)
 
     @property
     def skipped_area(self) -> float:
@@ -1611,6 +1616,17 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         else:
             last = state
 
+    # Where the robot cannot turn (the strip between a tree and the edge, a dead end): spurs
+    # driven in and backed out along the same line, over what the plan so far leaves uncut.
+    spurs = _spurs(path, domain, base_check, zones_safety, zones_cut, obstacles, cutter, footprint, params,
+                   angle) if path else []
+    for spur in spurs:
+        if not go_to(spur.entry, "transit"):
+            continue
+        fixed_yaw[len(path) - 1] = spur.heading
+        append(spur.end, "lane", spur.heading)
+        append(spur.entry, "reverse", spur.heading)
+
     waypoints, path = waypoints_along(path, kinds, cutter, fixed_yaw)
     fill, patches = (_gap_fill(path, domain, zones_safety, zones_cut, cutter, params, obstacles, footprint)
                      if path else (None, []))
@@ -1623,7 +1639,34 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
                 lane_angle=angle, spacing=spacing, n_cells=len(cells), n_lanes=n_lanes,
                 islands=len(islands), islands_skipped=islands_skipped, skipped_cells=skipped_cells,
                 skipped_laps=skipped_laps, ways_back=ways_back,
-                fill_passes=len(gap_passes or ()) + (fill.n_lanes if fill is not None else 0), trees=len(trees))
+                fill_passes=len(gap_passes or ()) + (fill.n_lanes if fill is not None else 0), trees=len(trees),
+                spurs=len(spurs))
+
+
+def _spurs(disc_path, domain, base_check, zones_safety, zones_cut, obstacles, cutter: Cutter, footprint: Footprint,
+           params: PlannerParams, angle, resolution=0.05):
+    """The spurs (``spur.plan_spurs``) over the cuttable ground that ``disc_path``'s swaths
+    leave uncut, nearest first from its end."""
+    from scipy import ndimage
+
+    from .coverage import CoverageGrid
+
+    if params.spur_min_area <= 0.0:
+        return []
+    cuttable = cuttable_area(zones_cut, obstacles, cutter, footprint, params.body_clearance)
+    grid = CoverageGrid(cuttable, cutter.radius, resolution)
+    for a, b in zip(disc_path[:-1], disc_path[1:]):
+        grid.mark_segment(a, b)
+    uncut = uncut_patches(grid.cut, grid.in_cut_area)
+    if not uncut.any():
+        return []
+    labels, _ = ndimage.label(uncut)
+    xy = np.column_stack([grid._cx[uncut], grid._cy[uncut]])
+    disc_free = shrink(zones_cut, cutter.radius + params.tracking_margin + EDGE_EPS)
+    spurs = plan_spurs(xy, resolution ** 2, domain, disc_free, zones_safety, base_check,
+                       obstacles if obstacles is not None else Polygon(), footprint, cutter, params.body_clearance,
+                       angle, params.spur_min_area, params.spur_max_length, labels[uncut])
+    return order_spurs(spurs, disc_path[-1])
 
 
 def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles, footprint,
@@ -1690,7 +1733,8 @@ def plan_shortfall(plan: Plan) -> str:
 
 def body_conflicts(waypoints, obstacles, footprint: Footprint, clearance, turn_threshold=CORNER_SPLIT):
     """Where driving ``waypoints`` would bring the robot's body nearer than ``clearance`` to
-    ``obstacles``: the outline swept along each segment (facing along it), and the turn-radius
+    ``obstacles``: the outline swept along each segment (facing along it; into a ``reverse``
+    waypoint backwards, facing the other way), and the turn-radius
     circle at each vertex where the heading changes by more than ``turn_threshold`` (a turn in
     place). Returns [(waypoint index, "sweep" or "turn", distance)]."""
     if obstacles is None or obstacles.is_empty:
@@ -1703,14 +1747,16 @@ def body_conflicts(waypoints, obstacles, footprint: Footprint, clearance, turn_t
         length = math.hypot(b.x - a.x, b.y - a.y)
         if length < 1e-6:
             continue
-        h = math.atan2(b.y - a.y, b.x - a.x)
+        reverse = b.kind == "reverse"   # backed along the segment, facing the other way
+        h = math.atan2(a.y - b.y, a.x - b.x) if reverse else math.atan2(b.y - a.y, b.x - a.x)
         if heading is not None and abs(math.atan2(math.sin(h - heading), math.cos(h - heading))) > turn_threshold:
             if prepared.intersects(grow(Point(a.x, a.y), footprint.turn_radius)):
                 conflicts.append((i, "turn", obstacles.distance(Point(a.x, a.y)) - footprint.turn_radius))
         heading = h
         c, s = math.cos(h), math.sin(h)
-        corners = [(-footprint.rear, -footprint.half_width), (length + footprint.front, -footprint.half_width),
-                   (length + footprint.front, footprint.half_width), (-footprint.rear, footprint.half_width)]
+        lo, hi = (-length - footprint.rear, footprint.front) if reverse else (-footprint.rear, length + footprint.front)
+        corners = [(lo, -footprint.half_width), (hi, -footprint.half_width), (hi, footprint.half_width),
+                   (lo, footprint.half_width)]
         sweep = Polygon([(a.x + c * u - s * w, a.y + s * u + c * w) for u, w in corners])
         if prepared.intersects(sweep):
             conflicts.append((i, "sweep", obstacles.distance(sweep)))

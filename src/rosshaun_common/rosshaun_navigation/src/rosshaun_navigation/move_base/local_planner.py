@@ -242,3 +242,61 @@ class DwaPlanner:
         w = max(w0 - p.acc_lim_theta * dt, min(w0 + p.acc_lim_theta * dt, target))
         v = math.copysign(max(abs(v0) - p.acc_lim_x * dt, 0.0), v0)
         return ControlResult(Command(v, w, sweep))
+
+
+def straight_reverse_distance(pose, goal, max_distance, max_offset, max_yaw) -> Optional[float]:
+    """How far ``goal`` (x, y, yaw) lies straight behind ``pose``: its distance if it is at most
+    ``max_distance`` behind, at most ``max_offset`` beside the robot's line and its yaw within
+    ``max_yaw`` of the heading, else None (a goal this close also lies behind)."""
+    x, y, yaw = pose
+    gx, gy, gyaw = goal
+    c, s = math.cos(yaw), math.sin(yaw)
+    along = (gx - x) * c + (gy - y) * s
+    beside = -(gx - x) * s + (gy - y) * c
+    if not (-max_distance <= along < 0.0) or abs(beside) > max_offset or abs(wrap(gyaw - yaw)) > max_yaw:
+        return None
+    return -along
+
+
+class StraightReverse:
+    """Backs the robot straight up to a goal behind it, keeping its heading: the way out of a
+    lane driven into a dead end, where it cannot turn. The line is the goal's heading through
+    the goal; the controller holds the robot on it (heading and lateral feedback) at up to
+    ``speed`` within acc_lim_x and the wheels' limit, and brakes to stop on the goal."""
+
+    K_HEADING = 2.0    # [1/s] heading error to yaw rate
+    K_LATERAL = 2.0    # [rad/m] lateral error to the heading that steers back onto the line
+    MAX_STEER = 0.3    # [rad] largest such heading
+    CREEP = 0.02       # [m/s] added to the braking speed, so the last millimetres do not take forever
+    DONE = 0.005       # [m] the goal counts as reached this far short of it along the line
+
+    def __init__(self, params: LocalPlannerParams, speed: float, max_wheel_speed: float, wheel_separation: float,
+                 control_period: float):
+        self.params = params
+        self.speed = speed
+        self.max_wheel_speed = max_wheel_speed
+        self.half_track = wheel_separation / 2.0
+        self.control_period = control_period
+
+    def remaining(self, pose, goal) -> float:
+        """How far the robot still has to back up along the line (negative once past the goal)."""
+        gx, gy, gyaw = goal
+        return (pose[0] - gx) * math.cos(gyaw) + (pose[1] - gy) * math.sin(gyaw)
+
+    def compute(self, pose, velocity, goal):
+        """(v, w) for one control cycle: v <= 0."""
+        p = self.params
+        gx, gy, gyaw = goal
+        x, y, yaw = pose
+        remaining = self.remaining(pose, goal)
+        lateral = -(x - gx) * math.sin(gyaw) + (y - gy) * math.cos(gyaw)
+        # backing up, a heading turned towards +lateral moves the robot to -lateral
+        steer = max(-self.MAX_STEER, min(self.MAX_STEER, self.K_LATERAL * lateral))
+        w = self.K_HEADING * wrap(gyaw + steer - yaw)
+        w = max(-p.max_vel_theta, min(p.max_vel_theta, w))
+        # braking at half acc_lim_x, so the stop is made within the limit despite the control period
+        brake = math.sqrt(p.acc_lim_x * max(0.0, remaining)) + self.CREEP
+        speed = max(0.0, min(self.speed, brake, self.max_wheel_speed - abs(w) * self.half_track))
+        v0 = velocity[0]
+        step = p.acc_lim_x * self.control_period
+        return min(max(-speed, v0 - step), v0 + step), w

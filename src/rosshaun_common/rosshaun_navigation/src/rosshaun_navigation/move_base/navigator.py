@@ -12,6 +12,13 @@ beyond conservative_reset_dist, back off (reverse back_off_distance where the wa
 rotate in place, clear sensed obstacles beyond aggressive_reset_dist (all by default), rotate
 again. A bumper contact marks the bumper bar's cells, backs off and re-plans. Every abort's text
 names the trigger and what the recoveries did.
+
+A goal straight behind the robot (at most straight_reverse_max_distance, within
+straight_reverse_max_offset of its line, its yaw within straight_reverse_max_yaw of the heading)
+is reached by backing straight up where the footprint's way back is free in the local costmap
+(``StraightReverse``; the local planner only drives forward): a mowing plan's lane into a dead
+end is backed out of along the same line. Should the way back become blocked, or the robot end
+off the goal, the goal is planned for as any other.
 """
 import enum
 import math
@@ -22,7 +29,7 @@ import numpy as np
 
 from .costmap import INSCRIBED, NO_INFORMATION, Costmap, Footprint
 from .global_planner import GlobalPlanner, PlanningError
-from .local_planner import DwaPlanner
+from .local_planner import DwaPlanner, StraightReverse, straight_reverse_distance
 from .params import MoveBaseParams
 from .recovery import BackOff, ClearCostmaps, OscillationDetector, RotateInPlace
 
@@ -77,6 +84,7 @@ class _Goal:
     bumper_contacts: int = 0
     trigger: str = ""
     notes: List[str] = field(default_factory=list)
+    reversing: Optional[bool] = None   # None: not yet decided; True: backing straight up to it
 
 
 class Navigator:
@@ -107,6 +115,8 @@ class Navigator:
             recoveries.append(RotateInPlace("rotate_recovery", local_costmap, params.rotation_speed))
         self.recoveries = recoveries
         self.back_off = BackOff("back_off", local_costmap, params.back_off_distance, params.back_off_speed)
+        self.reverse = StraightReverse(controller.params, params.straight_reverse_speed, controller.max_wheel_speed,
+                                       2.0 * controller.half_track, controller.control_period)
         self.state = State.PLANNING
         self.status = GoalStatus.IDLE
         self.text = ""
@@ -179,6 +189,12 @@ class Navigator:
 
         if self.state == State.CLEARING:
             return self._step_recovery(now, local_pose)
+        if goal.reversing is None:
+            goal.reversing = self._reverse_leg_free(global_pose, local_pose)
+        if goal.reversing:
+            result = self._step_reverse(now, global_pose, local_pose, velocity)
+            if result is not None:
+                return result
 
         replanned = False
         period = 1.0 / self.params.planner_frequency if self.params.planner_frequency > 0 else 0.0
@@ -227,6 +243,48 @@ class Navigator:
         self._replanning_round_block = False
         self.local_plan = result.command.trajectory
         return StepResult(result.command.v, result.command.w, self.status, self.text, replanned)
+
+    def _reverse_leg_free(self, global_pose, local_pose) -> bool:
+        p = self.params
+        if p.straight_reverse_max_distance <= 0.0:
+            return False
+        distance = straight_reverse_distance(global_pose, self.goal.pose, p.straight_reverse_max_distance,
+                                             p.straight_reverse_max_offset, p.straight_reverse_max_yaw)
+        if distance is None:
+            return False
+        if self.local_costmap.reversing_collides(local_pose, distance):
+            self.log(f"move_base: the goal {distance:.2f} m straight behind: the way back is blocked, planning for it")
+            return False
+        self.global_plan = np.array([global_pose, self.goal.pose], float)
+        self.log(f"move_base: the goal {distance:.2f} m straight behind: backing straight up to it")
+        return True
+
+    def _step_reverse(self, now, global_pose, local_pose, velocity) -> Optional[StepResult]:
+        """One cycle backing up to the goal; None once that is over without reaching it (the
+        goal is then planned for as any other)."""
+        goal = self.goal
+        remaining = self.reverse.remaining(global_pose, goal.pose)
+        if remaining <= self.reverse.DONE:
+            lp = self.controller.params
+            dyaw = math.atan2(math.sin(goal.pose[2] - global_pose[2]), math.cos(goal.pose[2] - global_pose[2]))
+            goal.reversing = False
+            self.global_plan = np.zeros((0, 3))
+            if (math.hypot(goal.pose[0] - global_pose[0], goal.pose[1] - global_pose[1]) <= lp.xy_goal_tolerance
+                    and abs(dyaw) <= lp.yaw_goal_tolerance):
+                self._finish(GoalStatus.SUCCEEDED, "Goal reached.")
+                return StepResult(0.0, 0.0, self.status, self.text)
+            return None
+        if self.local_costmap.reversing_collides(local_pose, remaining):
+            goal.reversing = False
+            self.global_plan = np.zeros((0, 3))
+            self.log(f"move_base: backing up to the goal, {remaining:.2f} m short: the way back is blocked, "
+                     f"planning for it")
+            return None
+        v, w = self.reverse.compute(global_pose, velocity, goal.pose)
+        goal.last_valid_plan = goal.last_valid_control = now
+        self.local_plan = np.array([local_pose, (local_pose[0] - remaining * math.cos(local_pose[2]),
+                                                 local_pose[1] - remaining * math.sin(local_pose[2]), local_pose[2])])
+        return StepResult(v, w, self.status, self.text)
 
     def _plan(self, now, global_pose, to_local) -> bool:
         self._last_plan_time = now

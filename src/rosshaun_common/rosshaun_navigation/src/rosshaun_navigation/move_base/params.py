@@ -75,6 +75,10 @@ class MoveBaseParams:
     back_off_distance: float = 0.25           # m driven backwards after a bumper contact
     back_off_speed: float = 0.08              # m/s for the back-off
     rotation_speed: float = 0.6               # rad/s for the rotate recovery
+    straight_reverse_max_distance: float = 3.0  # m; a goal at most this far straight behind the robot, facing its heading, is reached by backing straight up where the way back is free (a lane into a dead end, backed out of); 0 disables
+    straight_reverse_max_offset: float = 0.1  # m; how far the goal may lie beside the robot's line for that
+    straight_reverse_max_yaw: float = 0.2     # rad; how far the goal's yaw may differ from the robot's heading for that
+    straight_reverse_speed: float = 0.15      # m/s backing up on that leg
     global_frame: str = "map"                 # frame of the global costmap, the goals and the plans
     robot_base_frame: str = "base_link"       # the robot's frame (TF)
 
@@ -84,7 +88,8 @@ class MoveBaseParams:
             "planner_frequency": _NONNEG, "controller_frequency": _POS, "planner_patience": _NONNEG,
             "controller_patience": _NONNEG, "oscillation_timeout": _NONNEG, "oscillation_distance": _NONNEG,
             "conservative_reset_dist": _NONNEG, "aggressive_reset_dist": _NONNEG, "back_off_distance": _NONNEG, "back_off_speed": _POS,
-            "rotation_speed": _POS,
+            "rotation_speed": _POS, "straight_reverse_max_distance": _NONNEG, "straight_reverse_max_offset": _NONNEG,
+            "straight_reverse_max_yaw": _NONNEG, "straight_reverse_speed": _POS,
         })
 
 
