@@ -126,7 +126,8 @@ def test_backing_up_stops_where_an_obstacle_appears_behind():
 
 
 @pytest.mark.parametrize("params, goal", [({}, (2.5, 2.0, 0.6)), ({"straight_reverse_max_distance": 0.0},
-                                                                 (2.5, 2.0, 0.0))])
+                                                                 (2.5, 2.0, 0.0)),
+                                          ({}, (3.95, 2.0, 0.0))])   # within xy_goal_tolerance
 def test_other_goals_behind_are_planned_for_forwards(params, goal):
     world = World(**params)
     world.pose[:] = (4.0, 2.0, 0.0)

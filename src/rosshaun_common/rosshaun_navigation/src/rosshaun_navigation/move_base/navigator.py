@@ -13,9 +13,9 @@ rotate in place, clear sensed obstacles beyond aggressive_reset_dist (all by def
 again. A bumper contact marks the bumper bar's cells, backs off and re-plans. Every abort's text
 names the trigger and what the recoveries did.
 
-A goal straight behind the robot (at most straight_reverse_max_distance, within
-straight_reverse_max_offset of its line, its yaw within straight_reverse_max_yaw of the heading)
-is reached by backing straight up where the footprint's way back is free in the local costmap
+A goal straight behind the robot (farther than xy_goal_tolerance, at most
+straight_reverse_max_distance, within straight_reverse_max_offset of its line, its yaw within
+straight_reverse_max_yaw of the heading) is reached by backing straight up where the footprint's way back is free in the local costmap
 (``StraightReverse``; the local planner only drives forward): a mowing plan's lane into a dead
 end is backed out of along the same line. Should the way back become blocked, or the robot end
 off the goal, the goal is planned for as any other.
@@ -250,8 +250,8 @@ class Navigator:
             return False
         distance = straight_reverse_distance(global_pose, self.goal.pose, p.straight_reverse_max_distance,
                                              p.straight_reverse_max_offset, p.straight_reverse_max_yaw)
-        if distance is None:
-            return False
+        if distance is None or distance <= self.controller.params.xy_goal_tolerance:
+            return False   # (within the tolerance the local planner only turns to the goal's yaw)
         if self.local_costmap.reversing_collides(local_pose, distance):
             self.log(f"move_base: the goal {distance:.2f} m straight behind: the way back is blocked, planning for it")
             return False

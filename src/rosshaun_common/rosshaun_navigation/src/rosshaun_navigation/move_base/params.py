@@ -75,7 +75,7 @@ class MoveBaseParams:
     back_off_distance: float = 0.25           # m driven backwards after a bumper contact
     back_off_speed: float = 0.08              # m/s for the back-off
     rotation_speed: float = 0.6               # rad/s for the rotate recovery
-    straight_reverse_max_distance: float = 3.0  # m; a goal at most this far straight behind the robot, facing its heading, is reached by backing straight up where the way back is free (a lane into a dead end, backed out of); 0 disables
+    straight_reverse_max_distance: float = 3.0  # m; a goal at most this far (beyond xy_goal_tolerance) straight behind the robot, facing its heading, is reached by backing straight up where the way back is free (a lane into a dead end, backed out of); 0 disables
     straight_reverse_max_offset: float = 0.1  # m; how far the goal may lie beside the robot's line for that
     straight_reverse_max_yaw: float = 0.2     # rad; how far the goal's yaw may differ from the robot's heading for that
     straight_reverse_speed: float = 0.15      # m/s backing up on that leg
