@@ -31,6 +31,7 @@ HEADINGS = 8             # directions tried, evenly spread from the lane angle (
 ALONG_STEP = 0.025       # [m] samples along a line
 LATERAL_STEP = 0.05      # [m] between candidate lines
 EDGE_LENGTH = 0.5        # [m] edges of the free area this long give headings of their own
+MAX_EDGES = 8            # the longest so many of them near a patch (a recorded outline has many)
 OBSTACLE_SAMPLE = 0.02   # [m] the grown obstacles' outline is sampled this finely
 FLUSH = 0.001           # [m] how far inside the disc's reach the flush lines put the outermost cells
 MIN_LENGTH = 0.1         # [m] shorter spurs are not worth their two turns in place
@@ -88,8 +89,9 @@ def _candidates(cells, domain, disc_free, safety, blocked, footprint, cutter, an
     # the lane angle's directions, and along and across the free area's long edges nearby (a
     # dead end's walls)
     headings = [angle + 2.0 * math.pi * k / HEADINGS for k in range(HEADINGS)]
-    edges = [(a, b) for ring in rings_of(free_w) for a, b in zip(ring[:-1], ring[1:])
-             if math.hypot(b[0] - a[0], b[1] - a[1]) >= EDGE_LENGTH]
+    edges = sorted(((a, b) for ring in rings_of(free_w) for a, b in zip(ring[:-1], ring[1:])
+                    if math.hypot(b[0] - a[0], b[1] - a[1]) >= EDGE_LENGTH),
+                   key=lambda e: -math.hypot(e[1][0] - e[0][0], e[1][1] - e[0][1]))[:MAX_EDGES]
     for a, b in edges:
         edge = math.atan2(b[1] - a[1], b[0] - a[0])
         for k in range(4):
