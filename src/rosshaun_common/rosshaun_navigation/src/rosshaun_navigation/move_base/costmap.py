@@ -200,16 +200,19 @@ class Costmap:
         self.keepout = self._sample_keepout()
 
     def _sample_keepout(self):
-        shape = (self.height, self.width)
         if self._keepout_mask is None:
-            return np.zeros(shape, bool)
+            return np.zeros((self.height, self.width), bool)
+        return self._sample(self._keepout_mask) >= self.params.keepout_threshold
+
+    def _sample(self, grid: OccupancyMap):
+        """``grid``'s value at each of this costmap's cell centres; -1 (unknown) off the grid."""
         rows, cols = np.mgrid[0:self.height, 0:self.width]
         xs, ys = self.cell_to_world(cols, rows)
-        mc, mr = self._keepout_mask.world_to_cell(xs, ys)
-        inside = self._keepout_mask.in_bounds(mc, mr)
-        keepout = np.zeros(shape, bool)
-        keepout[inside] = self._keepout_mask.data[mr[inside], mc[inside]] >= self.params.keepout_threshold
-        return keepout
+        mc, mr = grid.world_to_cell(xs, ys)
+        inside = grid.in_bounds(mc, mr)
+        values = np.full(xs.shape, -1, np.int16)
+        values[inside] = grid.data[mr[inside], mc[inside]]
+        return values
 
     def _static_costs(self, occupancy):
         unknown_value = NO_INFORMATION if self.params.track_unknown_space else FREE_SPACE
@@ -218,14 +221,7 @@ class Costmap:
         return costs
 
     def _fill_static_window(self):
-        rows, cols = np.mgrid[0:self.height, 0:self.width]
-        xs = self.origin[0] + (cols + 0.5) * self.resolution
-        ys = self.origin[1] + (rows + 0.5) * self.resolution
-        mc, mr = self._map.world_to_cell(xs, ys)
-        inside = self._map.in_bounds(mc, mr)
-        occupancy = np.full(xs.shape, -1, np.int16)
-        occupancy[inside] = self._map.data[mr[inside], mc[inside]]
-        self.static = self._static_costs(occupancy)
+        self.static = self._static_costs(self._sample(self._map))
 
     def world_to_cell(self, x, y):
         col = np.floor((np.asarray(x, float) - self.origin[0]) / self.resolution).astype(int)

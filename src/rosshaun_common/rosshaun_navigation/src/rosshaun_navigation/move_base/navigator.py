@@ -29,7 +29,7 @@ import numpy as np
 
 from .costmap import INSCRIBED, NO_INFORMATION, Costmap, Footprint
 from .global_planner import GlobalPlanner, PlanningError
-from .local_planner import DwaPlanner, StraightReverse, straight_reverse_distance
+from .local_planner import DwaPlanner, StraightReverse, straight_reverse_distance, wrap
 from .params import MoveBaseParams
 from .recovery import BackOff, ClearCostmaps, OscillationDetector, RotateInPlace
 
@@ -266,7 +266,7 @@ class Navigator:
         remaining = self.reverse.remaining(global_pose, goal.pose)
         if remaining <= self.reverse.DONE:
             lp = self.controller.params
-            dyaw = math.atan2(math.sin(goal.pose[2] - global_pose[2]), math.cos(goal.pose[2] - global_pose[2]))
+            dyaw = wrap(goal.pose[2] - global_pose[2])
             goal.reversing = False
             self.global_plan = np.zeros((0, 3))
             if (math.hypot(goal.pose[0] - global_pose[0], goal.pose[1] - global_pose[1]) <= lp.xy_goal_tolerance
