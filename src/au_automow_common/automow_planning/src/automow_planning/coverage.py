@@ -52,6 +52,10 @@ class CoverageGrid:
         near = np.hypot(px - (x0 + t * dx), py - (y0 + t * dy)) <= r
         self.cut[r0:r1, c0:c1] |= near
 
+    def centres(self, cells) -> np.ndarray:
+        """The (x, y) centres of the cells of mask ``cells``, N x 2 in row-major order."""
+        return np.column_stack([self._cx[cells], self._cy[cells]])
+
     def cells_in(self, area) -> np.ndarray:
         """A mask of the cells whose centres lie in ``area`` (a shapely area)."""
         return contains_points(area, self._cx, self._cy)

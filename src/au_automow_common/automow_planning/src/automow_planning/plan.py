@@ -1649,24 +1649,31 @@ def _spurs(disc_path, domain, base_check, zones_safety, zones_cut, obstacles, cu
     leave uncut, nearest first from its end."""
     from scipy import ndimage
 
-    from .coverage import CoverageGrid
-
     if params.spur_min_area <= 0.0:
         return []
-    cuttable = cuttable_area(zones_cut, obstacles, cutter, footprint, params.body_clearance)
-    grid = CoverageGrid(cuttable, cutter.radius, resolution)
-    for a, b in zip(disc_path[:-1], disc_path[1:]):
-        grid.mark_segment(a, b)
+    grid = _swath_grid(disc_path, zones_cut, obstacles, cutter, footprint, params, resolution)
     uncut = uncut_patches(grid.cut, grid.in_cut_area)
     if not uncut.any():
         return []
     labels, _ = ndimage.label(uncut)
-    xy = np.column_stack([grid._cx[uncut], grid._cy[uncut]])
+    xy = grid.centres(uncut)
     disc_free = shrink(zones_cut, cutter.radius + params.tracking_margin + EDGE_EPS)
     spurs = plan_spurs(xy, resolution ** 2, domain, disc_free, zones_safety, base_check,
                        obstacles if obstacles is not None else Polygon(), footprint, cutter, params.body_clearance,
                        angle, params.spur_min_area, params.spur_max_length, labels[uncut])
     return order_spurs(spurs, disc_path[-1])
+
+
+def _swath_grid(disc_path, zones_cut, obstacles, cutter: Cutter, footprint: Footprint, params: PlannerParams,
+                resolution):
+    """A coverage grid over the cuttable area with ``disc_path``'s swaths marked cut."""
+    from .coverage import CoverageGrid
+
+    grid = CoverageGrid(cuttable_area(zones_cut, obstacles, cutter, footprint, params.body_clearance), cutter.radius,
+                        resolution)
+    for a, b in zip(disc_path[:-1], disc_path[1:]):
+        grid.mark_segment(a, b)
+    return grid
 
 
 def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles, footprint,
@@ -1680,13 +1687,10 @@ def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params
     just misses are no gaps."""
     from scipy import ndimage
 
-    from .coverage import CUT, UNCUT, CoverageGrid
+    from .coverage import CUT, UNCUT
     from .touch_up import TouchUpParams, plan_touch_up
 
-    cuttable = cuttable_area(zones_cut, obstacles, cutter, footprint, params.body_clearance)
-    grid = CoverageGrid(cuttable, cutter.radius, resolution)
-    for a, b in zip(disc_path[:-1], disc_path[1:]):
-        grid.mark_segment(a, b)
+    grid = _swath_grid(disc_path, zones_cut, obstacles, cutter, footprint, params, resolution)
     uncut = grid.in_cut_area & ~grid.cut
     wide = ndimage.binary_opening(uncut, structure=np.ones((min_width_cells, min_width_cells), dtype=bool))
     if not wide.any():
@@ -1696,7 +1700,7 @@ def _gap_fill(disc_path, domain, zones_safety, zones_cut, cutter: Cutter, params
     # only where the plan goes: a lawn no transit reaches is reported as skipped, not filled
     visited = [part for part in polygons_of(domain)
                if part.distance(LineString(disc_path) if len(disc_path) > 1 else Point(disc_path[0])) < 10 * EDGE_EPS]
-    gaps &= contains_points(grow(union(visited), cutter.radius), grid._cx, grid._cy) if visited else False
+    gaps &= grid.cells_in(grow(union(visited), cutter.radius)) if visited else False
     if not gaps.any():
         return None, []
     coverage_map = grid.to_map()
