@@ -3,7 +3,8 @@
 The node turns a Launch request into a switch: stop the previous mode's launch (all its nodes)
 first, then start the new one. While a switch is in progress further requests are refused, so
 mapping and mowing never run together (the Pi cannot carry both). Starting and stopping are
-injected, so this logic is tested without roslaunch.
+injected, so this logic is tested without roslaunch; ``shut_down_launch`` is the stopping the
+node injects.
 """
 import threading
 from dataclasses import dataclass
@@ -112,3 +113,19 @@ class ModeSwitcher:
                 self._stop(self._handle)
                 self._handle = None
             self.active = IDLE
+
+
+def shut_down_launch(parent):
+    """Shut a roslaunch ``ROSLaunchParent`` down, its XML-RPC server's thread included.
+
+    roslaunch's XmlRpcNode.shutdown only closes the server's socket: its serve_forever loop keeps
+    polling the closed socket at a full core for the rest of the process (ros/ros_comm#2238,
+    never fixed in ROS 1). In the launcher that was the mapping mode's server, from the switch to
+    mowing on: 0.4 core plus as much again in the contention for the interpreter lock, the
+    biggest consumer of the whole mowing stack on the 2-core demo machine (session 9). Asking
+    the loop to stop after the shutdown ends it; the request runs in a thread of its own because
+    socketserver's shutdown waits for a loop that might never have started."""
+    server = getattr(getattr(parent, "server", None), "server", None)
+    parent.shutdown()
+    if server is not None:
+        threading.Thread(target=server.shutdown, name="launch_server_stop", daemon=True).start()

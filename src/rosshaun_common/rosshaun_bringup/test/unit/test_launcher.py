@@ -1,9 +1,11 @@
 """The launcher's mode switching: previous mode stopped first, one switch at a time, failures idle."""
+import socketserver
 import threading
 
 import pytest
 
-from rosshaun_bringup.launcher import IDLE, MAPPING, MOWING, LauncherConfigError, ModeLaunch, ModeSwitcher, parse_modes
+from rosshaun_bringup.launcher import (IDLE, MAPPING, MOWING, LauncherConfigError, ModeLaunch, ModeSwitcher,
+                                      parse_modes, shut_down_launch)
 
 MODES = {IDLE: None, MAPPING: ModeLaunch("/m/mapping.launch"), MOWING: ModeLaunch("/m/mowing.launch", ("sim:=true",))}
 
@@ -95,3 +97,72 @@ def test_parse_modes_resolves_files_and_args(tmp_path):
         parse_modes({"mapping": {"file": "x"}, "mowing": {"file": "pkg/m.launch"}}, resolve)
     with pytest.raises(LauncherConfigError, match="unknown mode"):
         parse_modes({"dancing": {}}, resolve)
+
+
+class _XmlRpcNodeLike:
+    """The part of roslaunch's XmlRpcNode that matters here: a thread that re-enters
+    serve_forever until shut down, and a shutdown that only closes the socket."""
+
+    def __init__(self):
+        self.server = socketserver.TCPServer(("127.0.0.1", 0), socketserver.BaseRequestHandler)
+        self.is_shutdown = False
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.thread.start()
+
+    def _run(self):
+        while not self.is_shutdown:
+            try:
+                self.server.serve_forever(poll_interval=0.05)
+            except (OSError, ValueError):
+                pass
+
+    def shutdown(self):
+        self.is_shutdown = True
+        server, self.server = self.server, None
+        server.socket.close()
+        server.server_close()
+
+
+class _LaunchParentLike:
+    def __init__(self):
+        self.server = _XmlRpcNodeLike()
+        self.shut_down = False
+
+    def shutdown(self):
+        self.shut_down = True
+        self.server.shutdown()
+
+
+def test_shutting_a_launch_down_ends_its_server_thread():
+    parent = _LaunchParentLike()
+    thread = parent.server.thread
+    shut_down_launch(parent)
+    thread.join(timeout=30.0)
+    assert parent.shut_down
+    assert not thread.is_alive()
+
+
+def test_a_plain_shutdown_leaves_the_server_thread_running():
+    # what shut_down_launch works around (ros/ros_comm#2238): the loop outlives the socket
+    parent = _LaunchParentLike()
+    thread = parent.server.thread
+    server = parent.server.server
+    parent.shutdown()
+    thread.join(timeout=0.5)
+    assert thread.is_alive()
+    server.shutdown()
+    thread.join(timeout=30.0)
+    assert not thread.is_alive()
+
+
+def test_shutting_down_a_launch_without_a_server():
+    class Bare:
+        server = None
+        shut_down = False
+
+        def shutdown(self):
+            self.shut_down = True
+
+    bare = Bare()
+    shut_down_launch(bare)
+    assert bare.shut_down
