@@ -24,6 +24,13 @@
     <remap from="cmd_vel" to="nav_vel"/>
     <remap from="odom" to="mobil_base_controller/odom"/>
     <param if="$(arg keepout)" name="global_costmap/keepout_topic" value="field/keepout"/>
+    <!-- Sensed marks nothing has seen again for 5 s (2.5 sweeps of the turret) are dropped: false
+         echoes the robot drove past stayed beside the chassis, out of every sensor's view, and
+         blocked the turns at lane ends (demo session 9, run A: in 19 of its first 28 stalls, 5 s
+         without a safe command, the only sensed marks near the robot were 1-7 cells of false
+         echoes beside the chassis, more than 0.2 m from any real obstacle). -->
+    <param name="local_costmap/mark_decay_time" value="5.0"/>
+    <param name="global_costmap/mark_decay_time" value="5.0"/>
   </node>
   <include file="$(find automow_planning)/launch/automow.launch">
     <arg name="map" value="$(arg map)"/>

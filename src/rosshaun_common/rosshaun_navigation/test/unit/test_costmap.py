@@ -185,6 +185,48 @@ def test_unconfirmed_range_echo_clears_up_to_itself_only():
     assert len(xs) > 5
 
 
+def test_marks_no_sensor_renews_decay_but_renewed_marks_and_the_map_stay():
+    grid = _open_field()
+    col, row = grid.world_to_cell(-1.0, 0.0)
+    grid.data[row, col] = 100
+    cm = _costmap(grid, mark_decay_time=4.0)
+    surface = np.radians([-1.0, 0.0, 1.0])
+    cm.mark_and_clear_scan(0.0, 0.0, surface, [0.7, 0.7, 0.7], 0.05, 5.0, stamp=10.0)
+    cm.mark_and_clear_range(0.0, 0.0, math.pi / 2, math.radians(30), 0.5, 0.16, 6.0, stamp=10.0)
+    cm.update(now=13.9)
+    assert cm.cost_at(0.7, 0.0)[()] == LETHAL and cm.cost_at(0.0, 0.5)[()] >= INSCRIBED
+    cm.mark_and_clear_scan(0.0, 0.0, surface, [0.7, 0.7, 0.7], 0.05, 5.0, stamp=12.0)  # seen again
+    cm.update(now=14.5)
+    assert cm.cost_at(0.7, 0.0)[()] == LETHAL           # renewed at 12: kept
+    assert cm.cost_at(0.0, 0.5)[()] < INSCRIBED         # the echo nobody saw again since 10: dropped
+    cm.update(now=100.0)
+    assert cm.cost_at(0.7, 0.0)[()] < INSCRIBED
+    assert cm.cost_at(-1.0, 0.0)[()] == LETHAL          # the map's obstacle never decays
+
+
+def test_marks_without_a_stamp_or_decay_time_stay_until_cleared():
+    cm = _costmap(mark_decay_time=4.0)
+    cm.mark_points(np.array([0.525]), np.array([0.525]))        # the bumper: no stamp
+    decaying_off = _costmap()
+    decaying_off.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.8, 0.16, 6.0, stamp=1.0)
+    cm.update(now=1000.0)
+    decaying_off.update(now=1000.0)
+    assert cm.cost_at(0.525, 0.525)[()] == LETHAL
+    assert decaying_off.cost_at(0.8, 0.0)[()] == LETHAL
+
+
+def test_rolling_window_carries_the_marks_age_along():
+    params = CostmapParams(rolling_window=True, width=2.0, height=2.0, static_map=False, mark_decay_time=4.0)
+    cm = Costmap(params, Footprint.circle(0.2))
+    cm.update_origin(0.0, 0.0)
+    cm.mark_and_clear_range(0.0, 0.0, math.pi / 2, math.radians(30), 0.6, 0.16, 6.0, stamp=5.0)
+    cm.update_origin(0.3, 0.2)
+    cm.update(now=8.0)
+    assert cm.cost_at(0.0, 0.6)[()] == LETHAL
+    cm.update(now=9.5)
+    assert cm.cost_at(0.0, 0.6)[()] < INSCRIBED
+
+
 def test_rolling_window_follows_robot_and_keeps_obstacles():
     params = CostmapParams(rolling_window=True, width=2.0, height=2.0, static_map=False)
     cm = Costmap(params, Footprint.circle(0.2))

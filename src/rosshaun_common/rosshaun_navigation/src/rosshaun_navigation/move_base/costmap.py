@@ -175,6 +175,7 @@ class Costmap:
         self.proximity = np.zeros(shape, np.uint8)
         self.seen = np.zeros(shape, bool)
         self.hit_once = np.zeros(shape, bool)   # far scan hits waiting for a second scan to confirm them
+        self.marked_at = np.full(shape, np.inf)  # when a sensor last marked the cell (inf: never decays)
         self.keepout = self._sample_keepout()
         self.costs = self.static.copy()
 
@@ -246,7 +247,8 @@ class Costmap:
         dr = int(round((new_origin[1] - self.origin[1]) / res))
         if dc == 0 and dr == 0:
             return
-        for name, fill in (("obstacles", 0), ("proximity", 0), ("seen", False), ("hit_once", False)):
+        for name, fill in (("obstacles", 0), ("proximity", 0), ("seen", False), ("hit_once", False),
+                           ("marked_at", np.inf)):
             setattr(self, name, _shift(getattr(self, name), dr, dc, fill))
         self.origin = new_origin
         self.keepout = self._sample_keepout()
@@ -270,13 +272,14 @@ class Costmap:
         inside = self.in_bounds(col, row)
         return row[inside], col[inside]
 
-    def mark_and_clear_scan(self, ox, oy, angles, ranges, range_min, range_max):
+    def mark_and_clear_scan(self, ox, oy, angles, ranges, range_min, range_max, stamp=None):
         """Ray-trace a scan taken at (ox, oy): clear along each ray, then mark the hits.
         ``angles`` are the rays' directions in this costmap's frame; rays with no return (inf or
         >= range_max) clear out to raytrace_range. Unless mark_single_ray_hits, a hit marks only
         where a neighbouring ray ends close by: a real surface answers several adjacent rays,
         while an ultrasonic ground or droplet echo merged into one ray of the 3sd scan does not
-        (it still clears up to its range). Hits beyond confirm_range need a second scan."""
+        (it still clears up to its range). Hits beyond confirm_range need a second scan. ``stamp``
+        [s] dates the marks for mark_decay_time (None: they never decay)."""
         angles = np.asarray(angles, float)
         ranges = np.asarray(ranges, float)
         valid = np.isfinite(ranges) & (ranges >= range_min) & (ranges < range_max)
@@ -309,12 +312,16 @@ class Costmap:
             col, row = col[keep], row[keep]
         self.obstacles[row, col] = LETHAL
         self.seen[row, col] = True
+        if stamp is not None:
+            self.marked_at[row, col] = stamp
 
-    def mark_and_clear_range(self, ox, oy, yaw, field_of_view, distance, min_range, max_range, mark=True):
+    def mark_and_clear_range(self, ox, oy, yaw, field_of_view, distance, min_range, max_range, mark=True,
+                             stamp=None):
         """An SRF02 cone from (ox, oy) looking along ``yaw``: clear the proximity layer inside the
         cone up to the echo (or range_clear_range), and mark the arc at an echo within
         range_obstacle_range, unless a known obstacle in the cone explains the echo. ``mark`` False
-        (an echo not yet confirmed) only clears, up to the echo. +inf or >= max_range means no echo; -inf (too close) marks at min_range."""
+        (an echo not yet confirmed) only clears, up to the echo. +inf or >= max_range means no echo; -inf (too close) marks at min_range.
+        ``stamp`` [s] dates the marks for mark_decay_time (None: they never decay)."""
         if math.isnan(distance):
             return
         if distance == -math.inf:
@@ -333,6 +340,8 @@ class Costmap:
             if self._echo_explained(ox, oy, angles, distance):
                 return
             self.proximity[row[inside], col[inside]] = LETHAL
+            if stamp is not None:
+                self.marked_at[row[inside], col[inside]] = stamp
 
     def _echo_explained(self, ox, oy, angles, distance):
         """Whether a lethal cell of the static or the scan layer lies in the cone within
@@ -368,6 +377,7 @@ class Costmap:
         self.proximity[mask] = FREE_SPACE
         self.seen[mask] = False
         self.hit_once[mask] = False
+        self.marked_at[mask] = np.inf
 
     def clear_footprint(self, pose):
         """Clear the sensed layers under the footprint at ``pose`` (costmap_2d's
@@ -390,9 +400,28 @@ class Costmap:
         self.hit_once[row, col] = False
 
     # --- costs -----------------------------------------------------------------------------------
-    def update(self, robot_pose=None):
+    def expire_marks(self, now):
+        """Drop the scan and SRF02 marks no sensor has marked again for mark_decay_time before
+        ``now`` [s]. A false echo marked just before the robot drives past it ends up beside or
+        behind the robot, where neither the turret's sweep (+/-110 deg) nor the SRF02 cones look
+        again, and no ray ever clears it: it then blocks every turn in place (demo session 9: one
+        stall in three in open lawn had such a mark 0.3-0.4 m beside the chassis). Real obstacles
+        in view are marked again by every sweep and ping."""
+        decay = self.params.mark_decay_time
+        if decay <= 0:
+            return
+        old = self.marked_at < now - decay
+        if old.any():
+            self.obstacles[old] = FREE_SPACE
+            self.proximity[old] = FREE_SPACE
+            self.marked_at[old] = np.inf
+
+    def update(self, robot_pose=None, now=None):
         """Combine the layers (maximum) and inflate: refresh ``costs``. With ``robot_pose`` (x, y,
-        yaw in this costmap's frame) and footprint_clearing_enabled, the footprint is cleared first."""
+        yaw in this costmap's frame) and footprint_clearing_enabled, the footprint is cleared first;
+        with ``now`` [s], marks older than mark_decay_time are dropped first."""
+        if now is not None:
+            self.expire_marks(now)
         if robot_pose is not None and self.params.footprint_clearing_enabled:
             self.clear_footprint(robot_pose)
         combined = self.static.copy()
@@ -422,6 +451,7 @@ class Costmap:
         clone.proximity = np.zeros_like(self.proximity)
         clone.seen = np.zeros_like(self.seen)
         clone.hit_once = np.zeros_like(self.hit_once)
+        clone.marked_at = np.full_like(self.marked_at, np.inf)
         clone.update()
         return clone
 

@@ -110,6 +110,7 @@ class CostmapParams:
     raytrace_range: float = 3.0               # m; scan rays clear free space up to this range
     confirm_range: float = 1.1                # m; scan hits farther than this mark only when the next scan hits the same cell again
     footprint_clearing_enabled: bool = True   # clear sensed obstacles under the robot's footprint every update
+    mark_decay_time: float = 0.0              # s; a scan or SRF02 mark no sensor has marked again for this long is dropped (0: kept until a ray clears it, costmap_2d's way)
     mark_single_ray_hits: bool = False        # mark a scan hit no neighbouring ray confirms (false: drop single-ray echoes)
     inflation_radius: float = 0.55            # m; costs fall off out to this distance from obstacles
     cost_scaling_factor: float = 10.0         # 1/m; exponential fall-off of the inflated cost
@@ -131,6 +132,7 @@ class CostmapParams:
             "width": _POS, "height": _POS, "resolution": _POS,
             "lethal_cost_threshold": (lambda v: 1 <= v <= 100, "must be in 1..100"),
             "obstacle_range": _NONNEG, "raytrace_range": _NONNEG, "confirm_range": _NONNEG, "inflation_radius": _NONNEG,
+            "mark_decay_time": _NONNEG,
             "cost_scaling_factor": _NONNEG, "robot_radius": _NONNEG, "footprint_padding": _NONNEG,
             "range_obstacle_range": _NONNEG, "range_clear_range": _NONNEG, "range_confirm_window": _NONNEG,
             "range_explained_window": _NONNEG,
