@@ -15,9 +15,20 @@ path_planner:
   goal_timeout: 30.0          # [s] plus goal_timeout_per_metre of the distance
   goal_timeout_per_metre: 10.0
   retries: 1
-  # Two touch-up rounds: the second goes over what the first left (demo session 6: one round
-  # ended at 87.7 % of the cut area in the robot's own map, 3.2 m^2 of it out of reach).
-  touch_up_passes: 2
+  # Three touch-up rounds: each goes over what the one before left (demo session 6: one round
+  # ended at 87.7 % of the cut area in the robot's own map, 3.2 m^2 of it out of reach; session
+  # 8: 83.0 -> 91.5 -> 93.2 % true coverage after rounds 1 and 2). A third round planned over
+  # session 8's final coverage map: 20 passes, 34 m, its swaths cover 1.27 m^2 (2.5 %) of what
+  # was truly left uncut, if driven exactly.
+  touch_up_passes: 3
+  # The last round then drives spurs (straight in, backed straight out: move_base's reverse leg)
+  # at 0.10 m body clearance, not 0.15, into what no pass reaches: the rings round the trunks and
+  # the shrub, which the demo judges at 0.05 (cuttable_area) and no lap or pass at 0.15 reaches.
+  # Over session 8's final map: 8 spurs (+17 m) add 0.40 m^2 (0.8 %) of the truly uncut ground
+  # to the passes' 1.27 (0.15: 6 spurs, +0.15 m^2; 0.05: 10 spurs, +0.68 m^2, but 0.05 on a ring
+  # had move_base stuck beside the cherry tree in session 7).
+  touch_up_spur_min_area: 0.02
+  touch_up_spur_clearance: 0.10
 cutter_control:
   # [m^2]; 0.04 (0.2 m std) switched the blade off for 16 % of the demo's mow in the open lawn,
   # where amcl's cloud is wide (its true error was 0.23-0.31 m RMSE throughout). The cut area lies

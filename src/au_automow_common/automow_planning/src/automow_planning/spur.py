@@ -110,14 +110,17 @@ def _candidates(cells, domain, disc_free, safety, blocked, footprint, cutter, an
                        if abs(math.remainder(math.atan2(b[1] - a[1], b[0] - a[0]) - h, math.pi)) < 0.01]
         offsets = np.concatenate([np.arange(cw.min() - r + LATERAL_STEP / 2, cw.max() + r, LATERAL_STEP),
                                   (cw.min() + r - FLUSH, cw.max() - r + FLUSH), along_edges])
-        for w_disc in offsets:
-            near = np.abs(cw - w_disc) < r
-            if not near.any():
-                continue
-            xs, ys = c * us - s * w_disc, s * us + c * w_disc
-            bx, by = xs - (c * cutter.x - s * cutter.y), ys - (s * cutter.x + c * cutter.y)
-            in_domain = contains_points(domain_w, xs, ys)
-            in_free = contains_points(free_w, xs, ys) & contains_points(safety_w, bx, by)
+        offsets = np.asarray([w for w in offsets if (np.abs(cw - w) < r).any()]).reshape(-1, 1)
+        if not len(offsets):
+            continue
+        # every line's samples at once: contains_points costs a numpy pass per outline edge
+        xs_all, ys_all = c * us - s * offsets, s * us + c * offsets
+        bx_all, by_all = xs_all - (c * cutter.x - s * cutter.y), ys_all - (s * cutter.x + c * cutter.y)
+        in_domain_all = contains_points(domain_w, xs_all, ys_all)
+        in_free_all = contains_points(free_w, xs_all, ys_all) & contains_points(safety_w, bx_all, by_all)
+        for k, w_disc in enumerate(offsets[:, 0]):
+            xs, ys = xs_all[k], ys_all[k]
+            in_domain, in_free = in_domain_all[k], in_free_all[k]
             # base_link's line: the disc sits (cutter.x, cutter.y) ahead and left of it
             w_base = w_disc - cutter.y
             strip = np.abs(ow - w_base) <= footprint.half_width + OBSTACLE_SAMPLE

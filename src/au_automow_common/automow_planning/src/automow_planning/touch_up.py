@@ -22,11 +22,15 @@ from typing import List, Tuple
 import numpy as np
 from shapely.geometry import LineString, Polygon, box
 
-from automow_maps.geometry import polygons_of
-from automow_planning.coverage import UNCUT
-from automow_planning.plan import (Cutter, Footprint, Plan, PlannerParams, _BaseCheck, _u_turn, obstacles_from_map,
-                                   planning_ground, read_ranged_params, reachable_area, turn_start_base,
-                                   waypoints_along)
+from scipy import ndimage
+
+from automow_maps.geometry import polygons_of, shrink
+from automow_planning.coverage import CUT, UNCUT, CoverageGrid
+from automow_planning.plan import (EDGE_EPS, Cutter, Footprint, Plan, PlannerParams, _BaseCheck, _u_turn,
+                                   cuttable_area, obstacles_from_map, planning_ground, read_ranged_params,
+                                   reachable_area, turn_start_base, waypoints_along)
+from automow_planning.spur import order_spurs, plan_spurs
+from automow_planning.spur import uncut_patches as spur_patches
 from rosshaun_navigation.occupancy import FREE, OCCUPIED
 
 SHIFT_STEP = 0.005   # [m] steps in which a pass outside the domain is moved across towards it
@@ -40,8 +44,14 @@ class TouchUpParams:
     touch_up_passes: int = 1         # ~touch_up_passes: touch-up rounds after the plan (0: none)
     touch_up_min_area: float = 0.01  # ~touch_up_min_area [m^2]: uncut patches smaller are left
     touch_up_extend: float = 0.05    # ~touch_up_extend [m]: a pass runs on this far past its patch
+    # ~touch_up_spur_min_area [m^2]: the last round plans spurs (driven straight in, backed out)
+    # that cut at least this much of what its passes cannot reach; 0: none
+    touch_up_spur_min_area: float = 0.0
+    # ~touch_up_spur_clearance [m]: those spurs' body clearance to an occupied map cell
+    touch_up_spur_clearance: float = 0.15
 
-    _RANGES = {"touch_up_passes": (0, 10), "touch_up_min_area": (0.0, 100.0), "touch_up_extend": (0.0, 1.0)}
+    _RANGES = {"touch_up_passes": (0, 10), "touch_up_min_area": (0.0, 100.0), "touch_up_extend": (0.0, 1.0),
+               "touch_up_spur_min_area": (0.0, 100.0), "touch_up_spur_clearance": (0.0, 2.0)}
 
     @classmethod
     def from_params(cls, get):
@@ -178,14 +188,16 @@ class _ViaDrivenWays:
 
 def plan_touch_up(zones_safety, zones_cut, coverage_map, cutter: Cutter, params: PlannerParams = PlannerParams(),
                   touch_up: TouchUpParams = TouchUpParams(), obstacles=None, start=None,
-                  footprint: Footprint = None, ways=()):
+                  footprint: Footprint = None, ways=(), spurs=False):
     """The touch-up plan over ``coverage_map``'s uncut patches (same zones, obstacles and
     parameters as ``plan_mow``), nearest patch first from ``start`` (disc centre), each patch's
     passes joined by U-turns where they fit, transits along ``ways`` (disc-centre polylines the
-    robot has driven, e.g. the plan's ``disc_path``) where the router finds none. Returns the
-    Plan (``n_cells`` = patches driven, ``n_lanes`` = their passes, ``skipped_cells`` = (patch,
-    area) that the disc cannot reach or no transit reaches) and the patches (a patch's part out
-    of the disc's reach is a patch without passes)."""
+    robot has driven, e.g. the plan's ``disc_path``) where the router finds none. With
+    ``spurs`` (and ``touch_up_spur_min_area`` > 0), spurs at ``touch_up_spur_clearance`` follow
+    the passes (``_touch_up_spurs``). Returns the Plan (``n_cells`` = patches driven,
+    ``n_lanes`` = their passes, ``spurs``, ``skipped_cells`` = (patch, area) that the disc
+    cannot reach or no transit reaches) and the patches (a patch's part out of the disc's reach
+    is a patch without passes)."""
     spacing, footprint, obstacles, domain, router = planning_ground(zones_safety, zones_cut, cutter, params,
                                                                     obstacles, footprint)
     router = _ViaDrivenWays(router, ways)
@@ -241,12 +253,71 @@ def plan_touch_up(zones_safety, zones_cut, coverage_map, cutter: Cutter, params:
             kinds.append("lane")
         here = path[-1]
         done.add(index)
+    chosen = []
+    if spurs and touch_up.touch_up_spur_min_area > 0.0 and (path or here is not None):
+        chosen = _touch_up_spurs(path or [here], coverage_map, zones_safety, zones_cut, domain, obstacles, cutter,
+                                 footprint, params, touch_up)
+    if chosen and not path:
+        path.append(tuple(here))
+        kinds.append("transit")
+    for spur in chosen:
+        route = router.route(path[-1], spur.entry)
+        if route is None and len(path) == 1:
+            route = [path[0], spur.entry]   # from outside the domain, as to the first patch
+        if route is None:
+            continue
+        for q in route[1:]:
+            path.append(tuple(q))
+            kinds.append("transit")
+        fixed_yaw[len(path) - 1] = spur.heading
+        fixed_yaw[len(path)] = spur.heading
+        path.append(tuple(spur.end))
+        kinds.append("lane")
+        fixed_yaw[len(path)] = spur.heading
+        path.append(tuple(spur.entry))
+        kinds.append("reverse")
     skipped = [(index, patch.area) for index, patch in enumerate(patches) if index not in done]
     waypoints, path = waypoints_along(path, kinds, cutter, fixed_yaw) if path else ([], [])
     plan = Plan(waypoints=waypoints, disc_path=path, domain=domain, lane_angle=0.0, spacing=spacing,
                 n_cells=len(done), n_lanes=sum(len(p.passes) for i, p in enumerate(patches) if i in done),
-                skipped_cells=sorted(skipped))
+                skipped_cells=sorted(skipped), spurs=len(chosen))
     return plan, patches
+
+
+def _touch_up_spurs(disc_path, coverage_map, zones_safety, zones_cut, domain, obstacles, cutter: Cutter,
+                    footprint: Footprint, params: PlannerParams, touch_up: TouchUpParams):
+    """Spurs (``spur.plan_spurs``, nearest first from the path's end) over the uncut cells of
+    ``coverage_map`` that ``disc_path``'s swaths leave and no disc of ``domain`` reaches, in the
+    cuttable area at the spurs' clearance: the rings round trunks and shrubs and the dead ends
+    that passes, kept the plan's clearance plus the turning circle off every obstacle, cannot
+    cut."""
+    clearance = touch_up.touch_up_spur_clearance
+    obstacles = obstacles if obstacles is not None else Polygon()
+    grid = CoverageGrid(cuttable_area(zones_cut, obstacles, cutter, footprint, clearance), cutter.radius,
+                        coverage_map.resolution)
+    for a, b in zip(disc_path[:-1], disc_path[1:]):
+        grid.mark_segment(a, b)
+    # the robot's own map: what it shows cut is cut; the passes' reach is theirs
+    grid.cut |= _cells_cut_in(coverage_map, grid) | grid.cells_in(reachable_area(domain, cutter))
+    patches = spur_patches(grid.cut, grid.in_cut_area)
+    if not patches.any():
+        return []
+    labels, _ = ndimage.label(patches)
+    disc_free = shrink(zones_cut, cutter.radius + params.tracking_margin + EDGE_EPS)
+    chosen = plan_spurs(grid.centres(patches), coverage_map.resolution ** 2, domain, disc_free, zones_safety,
+                        _BaseCheck(zones_safety, obstacles, clearance), obstacles, footprint, cutter, clearance,
+                        0.0, touch_up.touch_up_spur_min_area, params.spur_max_length, labels[patches])
+    return order_spurs(chosen, disc_path[-1])
+
+
+def _cells_cut_in(coverage_map, grid):
+    """Which of ``grid``'s cells ``coverage_map`` shows cut (the map cell under each centre)."""
+    xy = grid.centres(np.ones(grid.cut.shape, dtype=bool))
+    col, row = coverage_map.world_to_cell(xy[:, 0], xy[:, 1])
+    inside = coverage_map.in_bounds(col, row)
+    cut = np.zeros(len(xy), dtype=bool)
+    cut[inside] = np.asarray(coverage_map.data)[row[inside], col[inside]] == CUT
+    return cut.reshape(grid.cut.shape)
 
 
 def _zigzag_variants(patch: Patch, cutter: Cutter, spacing: float, footprint: Footprint, base_check):

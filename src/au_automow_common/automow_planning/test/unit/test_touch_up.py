@@ -7,9 +7,12 @@ from shapely.geometry import LineString, Point, box
 
 from automow_maps.zones import Perimeter, ZoneParams, compute_zones
 from automow_planning.coverage import CoverageGrid
-from automow_planning.plan import Cutter, Footprint, PlannerParams, cuttable_area, swaths
+from automow_maps.geometry import grow
+from automow_planning.plan import (Cutter, Footprint, PlannerParams, body_conflicts, cuttable_area,
+                                   obstacles_from_map, swaths)
 from automow_planning.touch_up import TouchUpParams, patch_passes, plan_touch_up, uncut_patches
 from rosshaun_description.dimensions import load_dimensions
+from rosshaun_navigation.occupancy import FREE, OCCUPIED, OccupancyMap
 
 CUTTER = Cutter.from_dimensions(load_dimensions())
 FOOTPRINT = Footprint.from_dimensions(load_dimensions())
@@ -148,3 +151,53 @@ def test_a_transit_the_router_cannot_find_goes_along_a_driven_way():
         expected = [(4.9, 1.2), (5.1, 1.2)]
         assert route[1:-1] == (expected if a[0] < 5.0 else expected[::-1])
     assert _ViaDrivenWays(_SplitRouter(), [way]).route((2.0, 2.0), (3.0, 3.0)) == [(2.0, 2.0), (3.0, 3.0)]
+
+
+@pytest.fixture(scope="module")
+def ring_round_a_tree():
+    """A trunk (r 0.12 m) in the middle of the 8 x 5 m lawn, everything cut but the ground within
+    0.6 m of it (the ring a plan at clearance 0.15 leaves), and touch-ups over that coverage with
+    and without spurs at clearance 0.05."""
+    zones = compute_zones(Perimeter(lawns=[LAWN]), ZoneParams())
+    grid = OccupancyMap.empty(width=200, height=140, resolution=0.05, origin=(-1.0, -1.0, 0.0), value=FREE)
+    gx, gy = np.meshgrid(-1.0 + (np.arange(200) + 0.5) * 0.05, -1.0 + (np.arange(140) + 0.5) * 0.05)
+    grid.data[np.hypot(gx - 4.0, gy - 2.5) <= 0.12 + 0.035] = OCCUPIED
+    obstacles = obstacles_from_map(grid)
+    params = PlannerParams(overlap=0.10, body_clearance=0.15)
+    coverage = CoverageGrid(zones.cut_area, CUTTER.radius)
+    coverage.cut[:] = ~coverage.cells_in(grow(obstacles, 0.6))
+    with_spurs = TouchUpParams(touch_up_spur_min_area=0.02, touch_up_spur_clearance=0.05)
+    plans = {spurs: plan_touch_up(zones.safety, zones.cut_area, coverage.to_map(), CUTTER, params, with_spurs,
+                                  obstacles, start=(1.0, 1.0), spurs=spurs)[0] for spurs in (False, True)}
+    judged = cuttable_area(zones.cut_area, obstacles, CUTTER, FOOTPRINT, 0.05).intersection(grow(obstacles, 0.6))
+    return obstacles, judged, plans
+
+
+def test_spurs_of_the_last_round_reach_into_the_ring_round_a_tree(ring_round_a_tree):
+    obstacles, judged, plans = ring_round_a_tree
+    without, spurs = plans[False], plans[True]
+    assert without.spurs == 0 and not any(w.kind == "reverse" for w in without.waypoints)
+    assert spurs.spurs >= 2 and sum(w.kind == "reverse" for w in spurs.waypoints) == spurs.spurs
+    cut_without = swaths(without.disc_path, CUTTER).intersection(judged).area / judged.area
+    cut_with = swaths(spurs.disc_path, CUTTER).intersection(judged).area / judged.area
+    assert cut_with > cut_without + 0.1
+    # the spurs keep their own clearance; the passes before them the plan's
+    assert body_conflicts(spurs.waypoints, obstacles, FOOTPRINT, 0.05) == []
+    first_spur = next(i for i, w in enumerate(spurs.waypoints) if w.kind == "reverse") - 2
+    assert body_conflicts(spurs.waypoints[:first_spur + 1], obstacles, FOOTPRINT, 0.15) == []
+
+
+def test_touch_up_spurs_are_backed_out_of_along_their_own_line(ring_round_a_tree):
+    _, _, plans = ring_round_a_tree
+    waypoints = plans[True].waypoints
+    for i, w in enumerate(waypoints):
+        if w.kind == "reverse":
+            end, entry = waypoints[i - 1], waypoints[i - 2]
+            assert end.kind == "lane" and end.yaw == pytest.approx(w.yaw) and entry.yaw == pytest.approx(w.yaw)
+            assert (w.x, w.y) == pytest.approx((entry.x, entry.y))
+
+
+def test_touch_up_spur_params_are_range_checked():
+    get = {"~touch_up_spur_clearance": -0.1}.get
+    with pytest.raises(ValueError, match="touch_up_spur_clearance"):
+        TouchUpParams.from_params(lambda name, default: get(name, default))
