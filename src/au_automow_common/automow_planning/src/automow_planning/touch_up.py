@@ -14,6 +14,8 @@ line that lies in it. Patches the disc cannot reach at all are left out (see ``c
 in the coverage count). Where the transit router finds no way, the touch-up goes along a way the
 robot has driven already (``ways``: the plan's disc path), so that ground the plan reached past a
 narrow passage (a tree in a strip, which only the plan's ring round it passes) stays reachable.
+The last round may add spurs (``spur.py``: driven straight in, backed out along the same line)
+at a clearance of their own into what no pass reaches, the rings round trunks and shrubs.
 """
 import math
 from dataclasses import dataclass
