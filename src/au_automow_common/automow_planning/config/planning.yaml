@@ -12,6 +12,14 @@ path_planner:
   # with the tree as the live scans saw it (56 stuck recoveries, then amcl lost the robot 1.8 m ->
   # 7 m: session 7's demo 2); a plan of that map covers 96.4 % of its cut area (0.05: 97.7 %).
   body_clearance: 0.15
+  # [m] isolated map obstacles narrower than this are planned round as a disc this wide. The
+  # mapping drive passes garden_default's apple tree (0.30 m trunk) 2 m off, and in both of
+  # session 9's first runs the SLAM map had it as one cell: the lanes round that cell ran into
+  # the real trunk behind it, move_base stalled there (bumper contact, recoveries) and amcl lost
+  # the robot (0.5-2.5 m in run A, for good in run A2). On run A2's map 0.4 grows the two trees
+  # (not the shrub's scattered cells) and the plan's swaths cover 95.7 % of the cut area instead
+  # of 96.8 % (0.5: 95.1 %, two cells beside the cherry tree left out).
+  min_obstacle_size: 0.4
   goal_timeout: 30.0          # [s] plus goal_timeout_per_metre of the distance
   goal_timeout_per_metre: 10.0
   retries: 1

@@ -79,6 +79,7 @@ class PlannerParams:
     perimeter_laps: int = 1           # ~perimeter_laps: rings along the edges before the lanes
     body_clearance: float = 0.05      # ~body_clearance [m]: robot outline to an occupied map cell
     occupied_threshold: int = 65      # ~occupied_threshold: map cells >= this are obstacles
+    min_obstacle_size: float = 0.0    # ~min_obstacle_size [m]: an isolated map obstacle narrower than this is planned around as a disc this wide on it (0: as mapped)
     angle_step_deg: float = 5.0       # ~angle_step_deg [deg]: lane directions tried
     turn_cost_m: float = 2.0          # ~turn_cost_m [m]: a turn costs as much as this much driving
     transit_resolution: float = 0.10  # ~transit_resolution [m]: grid of the transit router
@@ -89,7 +90,8 @@ class PlannerParams:
 
     _RANGES = {
         "overlap": (0.0, 1.0), "perimeter_laps": (0, 20), "body_clearance": (0.0, 2.0),
-        "occupied_threshold": (1, 100), "angle_step_deg": (0.5, 90.0), "turn_cost_m": (0.0, 100.0),
+        "occupied_threshold": (1, 100), "min_obstacle_size": (0.0, 2.0),
+        "angle_step_deg": (0.5, 90.0), "turn_cost_m": (0.0, 100.0),
         "transit_resolution": (0.01, 1.0), "simplify_tolerance": (0.0, 0.5), "tracking_margin": (0.0, 0.5),
         "spur_min_area": (0.0, 100.0), "spur_max_length": (0.1, 20.0),
     }
@@ -189,8 +191,14 @@ class Plan:
 
 # --- 1. domain -------------------------------------------------------------------------------
 
-def obstacles_from_map(grid, threshold=65):
-    """Union of the occupied cells of an OccupancyMap (rosshaun_navigation.occupancy) as polygons."""
+def obstacles_from_map(grid, threshold=65, min_size=0.0):
+    """Union of the occupied cells of an OccupancyMap (rosshaun_navigation.occupancy) as polygons.
+
+    With ``min_size``, an isolated obstacle narrower than that (its bounding circle's diameter;
+    no other obstacle within ``min_size`` of it) also gets a disc ``min_size`` wide round its centre: a trunk the scanner saw from a distance
+    is often one or two cells of its near side in the SLAM map, and lanes planned round those
+    cells ran into the real trunk behind them (demo session 9: garden_default's apple tree as one
+    cell; move_base stuck beside it, amcl lost in the recoveries)."""
     occupied = np.asarray(grid.data) >= threshold
     boxes = []
     res = grid.resolution
@@ -204,7 +212,25 @@ def obstacles_from_map(grid, threshold=65):
             for mx, my in ((start, row), (stop, row), (stop, row + 1), (start, row + 1)):
                 corners.append((ox + c * mx * res - s * my * res, oy + s * mx * res + c * my * res))
             boxes.append(Polygon(corners))
-    return union(boxes)
+    obstacles = union(boxes)
+    if min_size <= 0 or obstacles.is_empty:
+        return obstacles
+    blobs = polygons_of(obstacles)
+    others = cKDTree(np.array([xy for blob in blobs for xy in blob.exterior.coords]))
+    owner = np.concatenate([np.full(len(blob.exterior.coords), i) for i, blob in enumerate(blobs)])
+    grown = [obstacles]
+    for i, blob in enumerate(blobs):
+        centre = blob.centroid
+        reach = max(Point(xy).distance(centre) for xy in blob.exterior.coords)
+        if 2.0 * reach >= min_size:
+            continue
+        # only where nothing else is mapped within min_size: a shrub or a hedge the scanner saw
+        # as scattered cells keeps its cells as mapped (and the gaps between them are no lanes)
+        near = others.query_ball_point((centre.x, centre.y), reach + min_size)
+        if any(owner[j] != i for j in near):
+            continue
+        grown.append(centre.buffer(min_size / 2.0, 16))
+    return union(grown)
 
 
 def mow_domain(safety, cut_area, cutter: Cutter, obstacles=None, obstacle_clearance=0.0, tracking_margin=0.0):

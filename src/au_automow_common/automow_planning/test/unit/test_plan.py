@@ -45,6 +45,27 @@ def test_obstacles_from_map_are_the_occupied_cells():
     assert obstacles.contains(Point(2.0, 3.0)) and not obstacles.contains(Point(2.4, 3.0))
 
 
+def test_small_isolated_obstacles_grow_to_the_minimum_size_and_large_ones_stay():
+    grid = _map_with_tree(cx=2.0, cy=3.0, half=0.025)           # one cell: a trunk seen from afar
+    col, row = grid.world_to_cell(6.0, 3.0)
+    grid.data[row - 10:row + 10, col - 10:col + 10] = OCCUPIED   # 1 m across: a shed, say
+    plain = obstacles_from_map(grid)
+    grown = obstacles_from_map(grid, min_size=0.4)
+    assert not plain.contains(Point(2.15, 3.0))
+    assert grown.contains(Point(2.15, 3.0)) and grown.contains(Point(1.85, 3.0))
+    assert not grown.contains(Point(2.25, 3.0))
+    assert grown.intersection(Polygon([(5, 2), (7, 2), (7, 4), (5, 4)])).area == pytest.approx(1.0, rel=1e-6)
+    assert obstacles_from_map(grid, min_size=0.0).equals(plain)
+
+
+def test_scattered_cells_of_one_obstacle_stay_as_mapped():
+    grid = _map_with_tree(cx=2.0, cy=3.0, half=0.025)
+    for dx, dy in ((0.2, 0.0), (0.1, 0.2), (-0.1, 0.25)):          # a shrub's cells, 0.2 m apart
+        col, row = grid.world_to_cell(2.0 + dx, 3.0 + dy)
+        grid.data[row, col] = OCCUPIED
+    assert obstacles_from_map(grid, min_size=0.4).equals(obstacles_from_map(grid))
+
+
 def test_path_stays_clear_of_no_go_and_obstacles(scene):
     zones, obstacles, params, plan = scene
     bed = Polygon(FLOWER_BED)
