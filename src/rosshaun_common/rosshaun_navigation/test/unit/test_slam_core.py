@@ -106,6 +106,32 @@ def test_fused_proposal_weight_prefers_the_prediction_that_fits():
     assert weights[1] < weights[0] - 5.0
 
 
+def test_proposal_gain_tempers_the_proposal_but_not_the_weight():
+    # proposalGain below ogain: the proposal trusts the scan more (its mean nearer the match, its
+    # covariance narrower), while the particle's weight keeps ogain's tempering
+    world = room_world()
+    truth = np.array([2.0, 2.0, 0.3])
+    previous = truth - np.array([0.3, 0.0, 0.0])
+    odometry = relative(previous, truth)
+    predicted = truth + np.array([0.04, -0.03, 0.02])
+    results = {}
+    for proposal_gain in (0.0, 8.0, 1.0):
+        params = SlamParams(maxUrange=MAX_RANGE, ogain=8.0, proposalGain=proposal_gain)
+        slam, particle = _mapped_particle(params, truth, world)
+        scan = _prepared(_scan(world, truth), params)
+        field = slam.matcher.field(particle.map, predicted, scan.match_points)
+        matched, _ = slam.matcher.optimize(field, predicted, scan.match_points)
+        results[proposal_gain] = (matched,) + slam.matcher.fused_proposal(
+            field, matched, scan.match_points, predicted, slam.motion.covariance(previous, odometry))
+    matched, mean_8, cov_8, weight_8 = results[8.0]
+    np.testing.assert_allclose(results[0.0][1], mean_8)  # 0 = ogain
+    _, mean_1, cov_1, weight_1 = results[1.0]
+    assert abs(mean_1[2] - matched[2]) < abs(mean_8[2] - matched[2])
+    assert np.linalg.norm(mean_1[:2] - matched[:2]) < np.linalg.norm(mean_8[:2] - matched[:2])
+    assert np.all(np.diag(cov_1) < np.diag(cov_8))
+    assert weight_1 == pytest.approx(weight_8)
+
+
 def test_effective_sample_size():
     assert effective_sample_size(np.full(10, 0.1)) == pytest.approx(10.0)
     assert effective_sample_size([0.0, 1.0, 0.0]) == pytest.approx(1.0)

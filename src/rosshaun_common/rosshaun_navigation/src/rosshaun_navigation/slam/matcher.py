@@ -208,18 +208,23 @@ class Matcher:
         constrain the proposal keeps the prediction, along the rest it follows the match.
         Returns (mean, covariance, log of the integral of likelihood x motion density), the last
         the particle's weight factor."""
-        scan_info = self.information(field, matched, points) / self.p.ogain
+        information = self.information(field, matched, points)
         motion_info = inverse3(motion_cov)
         offset = np.asarray(predicted, dtype=float) - matched
         offset[2] = wrap(offset[2])
-        info = scan_info + motion_info
-        cov = inverse3(info)
+        info = information / self.p.ogain + motion_info
+        weight_cov = inverse3(info)
+        proposal_gain = self.p.proposalGain if self.p.proposalGain > 0 else self.p.ogain
+        if proposal_gain == self.p.ogain:
+            cov = weight_cov
+        else:
+            cov = inverse3(information / proposal_gain + motion_info)
         cov = 0.5 * (cov + cov.T)
         mean = matched + cov @ (motion_info @ offset)
         mean[2] = wrap(mean[2])
         loglik = self.loglik(field, matched[None], points)[0] / self.p.ogain
         # integral of exp(-q/2 (x-m)' I (x-m)) N(x; p, S) dx with (S + I^-1)^-1 = P - P cov P
-        mahalanobis = offset @ (motion_info - motion_info @ cov @ motion_info) @ offset
+        mahalanobis = offset @ (motion_info - motion_info @ weight_cov @ motion_info) @ offset
         logdet = np.log(determinant3(motion_cov)) + np.log(determinant3(info))
         return mean, cov, loglik - 0.5 * mahalanobis - 0.5 * logdet
 

@@ -28,6 +28,7 @@ SPEC = {
     "iterations": _p(5, "", 0, 100, "step refinements (halvings) of the scan matcher"),
     "lsigma": _p(0.075, "m^2", 1e-6, None, "beam likelihood: -d^2/lsigma per endpoint"),
     "ogain": _p(3.0, "", 1e-6, None, "gain smoothing the likelihood when weighting particles"),
+    "proposalGain": _p(0.0, "", 0.0, None, "gain smoothing the scan's information in the improved proposal (the match's Gauss-Newton Gaussian is widened by it before its product with the odometry prediction); 0 = ogain"),
     "lskip": _p(0, "", 0, 1000, "use every (lskip+1)-th beam for likelihood and matching"),
     "minimumScore": _p(0.0, "", 0.0, None, "accept a scan match only above this score, else keep odometry"),
     "srr": _p(0.1, "m/m", 0.0, None, "odometry error in translation as a function of translation"),
@@ -69,6 +70,7 @@ class SlamParams:
     iterations: int = 5
     lsigma: float = 0.075
     ogain: float = 3.0
+    proposalGain: float = 0.0
     lskip: int = 0
     minimumScore: float = 0.0
     srr: float = 0.1
