@@ -195,9 +195,9 @@ def obstacles_from_map(grid, threshold=65, min_size=0.0):
     """Union of the occupied cells of an OccupancyMap (rosshaun_navigation.occupancy) as polygons.
 
     With ``min_size``, an isolated obstacle narrower than that (its bounding circle's diameter;
-    no other obstacle within ``min_size`` of it) also gets a disc ``min_size`` wide round its centre: a trunk the scanner saw from a distance
-    is often one or two cells of its near side in the SLAM map, and lanes planned round those
-    cells ran into the real trunk behind them (demo session 9: garden_default's apple tree as one
+    no other obstacle within ``min_size`` of it) also gets a disc ``min_size`` wide round its
+    centre: a trunk the scanner saw from a distance is often one or two cells of its near side in
+    the SLAM map, and lanes planned round those cells ran into the real trunk behind them (demo session 9: garden_default's apple tree as one
     cell; move_base stuck beside it, amcl lost in the recoveries)."""
     occupied = np.asarray(grid.data) >= threshold
     boxes = []

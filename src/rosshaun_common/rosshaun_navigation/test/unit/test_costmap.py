@@ -209,9 +209,12 @@ def test_marks_without_a_stamp_or_decay_time_stay_until_cleared():
     cm.mark_points(np.array([0.525]), np.array([0.525]))        # the bumper: no stamp
     decaying_off = _costmap()
     decaying_off.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.8, 0.16, 6.0, stamp=1.0)
+    cm.mark_and_clear_range(0.0, 0.0, 0.0, math.radians(30), 0.8, 0.16, 6.0, stamp=1.0)
+    cm.mark_points(np.array([0.8]), np.array([0.0]))            # the bumper where an echo was
     cm.update(now=1000.0)
     decaying_off.update(now=1000.0)
     assert cm.cost_at(0.525, 0.525)[()] == LETHAL
+    assert cm.cost_at(0.8, 0.0)[()] == LETHAL
     assert decaying_off.cost_at(0.8, 0.0)[()] == LETHAL
 
 

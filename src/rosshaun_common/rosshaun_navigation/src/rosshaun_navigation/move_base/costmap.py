@@ -359,10 +359,12 @@ class Costmap:
         return bool(((self.static[row, col] == LETHAL) | (self.obstacles[row, col] == LETHAL)).any())
 
     def mark_points(self, xs, ys):
-        """Mark world points as lethal in the proximity layer (the bumper bar on contact)."""
+        """Mark world points as lethal in the proximity layer (the bumper bar on contact); these
+        marks never decay, even where a sensor's mark of the same cell would have."""
         col, row = self.world_to_cell(xs, ys)
         inside = self.in_bounds(col, row)
         self.proximity[row[inside], col[inside]] = LETHAL
+        self.marked_at[row[inside], col[inside]] = np.inf
 
     def clear_obstacles(self, around: Optional[Tuple[float, float]] = None, keep_within: float = 0.0):
         """Reset the obstacle and proximity layers; with ``around``, only cells farther than
