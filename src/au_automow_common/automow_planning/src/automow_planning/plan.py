@@ -534,15 +534,18 @@ def _rotate(xy, angle):
     return np.stack([c * xy[..., 0] - s * xy[..., 1], s * xy[..., 0] + c * xy[..., 1]], axis=-1)
 
 
-def lanes(area, angle, spacing):
+def lanes(area, angle, spacing, clip=None):
     """Lane segments over ``area`` along direction ``angle``: a list per line (in sweep order)
     of (t0, t1) intervals along the lane, with the line's offset ``v``; lines at most ``spacing``
-    apart (evenly spread over the area's width), the first half a step inside the area. Works in the frame rotated by -angle."""
+    apart (evenly spread over the area's width), the first half a step inside the area. Works in
+    the frame rotated by -angle. With ``clip`` the lines are placed over ``area`` but their
+    segments are where they cross ``clip`` (a larger area: lanes that run on beyond ``area``)."""
     if area.is_empty:
         return []
-    local = [_rotate(np.asarray(r), -angle) for r in rings_of(area)]
-    v_min = min(r[:, 1].min() for r in local)
-    v_max = max(r[:, 1].max() for r in local)
+    v_local = [_rotate(np.asarray(r), -angle) for r in rings_of(area)]
+    v_min = min(r[:, 1].min() for r in v_local)
+    v_max = max(r[:, 1].max() for r in v_local)
+    local = v_local if clip is None else [_rotate(np.asarray(r), -angle) for r in rings_of(clip)]
     # Lines evenly spread, at most ``spacing`` apart, the outer ones half that inside: so the
     # strip between the last line and the lap around the area is never wider than a spacing.
     n = max(1, int(math.ceil((v_max - v_min) / spacing - 1e-6)))   # a width of n spacings (round-off aside): n lines
@@ -1415,6 +1418,75 @@ def _bend_clear(centre, radius, v, sign, span, fillet, loop, cutter, footprint, 
             and all(disc_free.contains(Point(_rotate([disc], angle)[0])) for disc, _, _ in way))
 
 
+REANGLE_STEP_DEG = 15.0   # lane directions tried for a cell of its own (besides the lawn's and across it)
+# [turn costs] what a cell's own lanes must save: no U-turn joins it to its neighbours any more
+# (two transits, each with two turns in place), and its lanes run on into them
+REANGLE_GAIN = 6.0
+
+
+def _cell_region(cell, angle, end_trim, step, lane_area):
+    """The ground a cell's lanes mow (map frame): each lane's strip a line step wide, from the
+    lane area's edge (the trimmed ends run on by ``end_trim``) to the other, within the lane area."""
+    from shapely.affinity import rotate
+
+    boxes = [Polygon([(t0 - end_trim, v - step / 2 - 1e-6), (t1 + end_trim, v - step / 2 - 1e-6),
+                      (t1 + end_trim, v + step / 2 + 1e-6), (t0 - end_trim, v + step / 2 + 1e-6)])
+             for v, t0, t1 in cell]
+    local = union(boxes)
+    return union([rotate(local, angle, origin=(0.0, 0.0), use_radians=True).intersection(lane_area)])
+
+
+def _cell_cost(cell, turn_cost):
+    """A zigzag's length plus ``turn_cost`` per lane end (as ``angle_cost`` counts a cell)."""
+    return _polyline_length(_zigzag(cell, False, False)) + turn_cost * 2 * len(cell)
+
+
+def _reangled_cells(cells, angle, end_trim, step, spacing, cutter_radius, lane_area, lapped, turn_cost, keep_out=None):
+    """(cells, their lane angles): a cell whose ground is mown with fewer lane ends along
+    another direction (a strip beside a flower bed that the lawn's lanes cross in short pieces)
+    gets lanes of its own along that direction, placed over its ground and running on beyond it
+    where it borders another cell, so far that their round swath ends reach the border also
+    midway between two lines (the U-turn begins past the border, as it begins past the lap's
+    swath at the lawn's edge), trimmed by
+    ``end_trim`` as the lawn's lanes. Only where that is one zigzag cheaper by more than
+    ``REANGLE_GAIN`` lane ends (``_cell_cost``), and not where its lanes would reach into ``keep_out`` (the holes of the
+    trees the lanes bend round, filled for the lanes)."""
+    out_cells, out_angles = [], []
+    # beyond a border the lanes' round swath ends must reach the border between two lines too
+    overrun = cutter_radius - math.sqrt(max(cutter_radius ** 2 - (spacing / 2) ** 2, 0.0)) + 0.02
+    grow_by = end_trim + overrun
+    for cell in cells:
+        out_cells.append(cell)
+        out_angles.append(angle)
+        if len(cell) < 3:
+            continue
+        region = _cell_region(cell, angle, end_trim, step, lane_area)
+        if region.is_empty:
+            continue
+        reach = union([grow(region, grow_by).intersection(lane_area)])
+        if keep_out is not None and not keep_out.is_empty and reach.intersects(keep_out):
+            continue
+        best, best_cost = None, _cell_cost(cell, turn_cost) - REANGLE_GAIN * turn_cost
+        candidates = {round((angle + math.pi / 2) % math.pi, 9)}
+        candidates |= {round(math.radians(d), 9) for d in np.arange(0.0, 180.0, REANGLE_STEP_DEG)}
+        for a in sorted(candidates):
+            if abs(math.sin(a - angle)) < 1e-6:
+                continue
+            lines = _bridged(lanes(region, a, spacing, clip=reach), lapped, a)
+            if any(len(segs) != 1 for _, segs in lines):
+                continue
+            new = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs
+                                  if t1 - t0 > 2 * end_trim + EDGE_EPS]) for v, segs in lines])
+            if len(new) != 1 or len(new[0]) != len(lines):
+                continue
+            cost = _cell_cost(new[0], turn_cost)
+            if cost < best_cost:
+                best, best_cost = (new[0], a), cost
+        if best is not None:
+            out_cells[-1], out_angles[-1] = best
+    return out_cells, out_angles
+
+
 def planning_ground(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams, obstacles=None,
                     footprint: Footprint = None):
     """What every plan over these zones starts from: (lane spacing, footprint (default:
@@ -1493,6 +1565,22 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             append(q, kind_if_far)
         return True
 
+    cells = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs if t1 - t0 > 2 * end_trim + EDGE_EPS])
+                       for v, segs in lines])
+    step = _line_step(cells)
+    # A cell mown with fewer lane ends along a direction of its own gets its own lanes.
+    lane_area = union([shrink(lapped, spacing / 2)]) if rings else union([lapped])
+    tree_holes = union([Polygon(t.hole) for t in trees]) if trees else None
+    cells, cell_angles = _reangled_cells(cells, angle, end_trim, step, spacing, cutter.radius, lane_area, lapped,
+                                         params.turn_cost_m, tree_holes)
+    cell_steps = [step if a == angle else _line_step([c]) for c, a in zip(cells, cell_angles)]
+    n_lanes = sum(len(c) for c in cells)
+    # where a cell's first lane may start when a transit reaches it (run on to its line's end)
+    lane_starts = []
+    for cell, a in zip(cells, cell_angles):
+        for v, t0, t1 in (cell[0], cell[-1]):
+            lane_starts += [tuple(_rotate([(t0 - end_trim, v)], a)[0]), tuple(_rotate([(t1 + end_trim, v)], a)[0])]
+
     skipped_laps = 0
     here = tuple(start) if start is not None else None
     # The lawn's outer edges first, nearest first; the rings inside (around no-go areas and
@@ -1510,6 +1598,15 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
 
         item, (pts, yaws) = min(((it, o) for it in remaining for o in options(it)),
                                 key=lambda c: math.hypot(c[1][0][0][0] - ref[0], c[1][0][0][1] - ref[1]))
+        if not path and lane_starts and item[0] == "ring":
+            # The first lap ends where it starts: beside the lane start nearest the robot, so
+            # the mow goes on from it with one turn (it ended on the edge nearest the robot, and
+            # the robot turned back to the lanes' start beside it: two stops, ~300 degrees).
+            ring_line = LineString(item[1])
+            near = [q for q in lane_starts if ring_line.distance(Point(q)) < spacing + end_trim + 0.1]
+            if near:
+                first = min(near, key=lambda q: math.hypot(q[0] - ref[0], q[1] - ref[1]))
+                pts, yaws = _nearest_ring_start(item[1], first), {}
         remaining.remove(item)
         if not go_to(pts[0], "transit"):
             skipped_laps += 1
@@ -1520,17 +1617,12 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             append(q, "lap", yaws.get(q))
         here = path[-1]
 
-    cells = decompose([(v, [(t0 + end_trim, t1 - end_trim) for t0, t1 in segs if t1 - t0 > 2 * end_trim + EDGE_EPS])
-                       for v, segs in lines])
-    n_lanes = sum(len(c) for c in cells)
-    step = _line_step(cells)
-
-    def u_turn_way(end, before_end, nxt):
-        """The U-turn, driven without stopping, from the lane ending at ``end`` (lane frame;
-        ``before_end`` its start) to the lane starting at ``nxt`` on a neighbouring line, heading
-        back: [(disc point, yaw)] in the map frame ending at ``nxt``, or None unless base_link
-        stays in the safety zone with the outline the body sweeps ``body_clearance`` off every
-        obstacle."""
+    def u_turn_way(end, before_end, nxt, angle=angle, step=step):
+        """The U-turn, driven without stopping, from the lane ending at ``end`` (lane frame at
+        ``angle``, lines ``step`` apart; ``before_end`` its start) to the lane starting at ``nxt``
+        on a neighbouring line, heading back: [(disc point, yaw)] in the map frame ending at
+        ``nxt``, or None unless base_link stays in the safety zone with the outline the body
+        sweeps ``body_clearance`` off every obstacle."""
         heading_sign = 1.0 if end[0] > before_end[0] else -1.0
         if abs(abs(nxt[1] - end[1]) - step) > 0.25 * step:
             return None
@@ -1543,9 +1635,9 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         discs[-1] = tuple(_rotate([nxt], angle)[0])
         return [(d, t[1] + angle) for d, t in zip(discs, turn)]
 
-    def u_turn(end, before_end, nxt):
+    def u_turn(end, before_end, nxt, angle=angle, step=step):
         """Append the U-turn (see ``u_turn_way``); False if it does not fit."""
-        way = u_turn_way(end, before_end, nxt)
+        way = u_turn_way(end, before_end, nxt, angle, step)
         if way is None:
             return False
         fixed_yaw[len(path) - 1] = (0.0 if end[0] > before_end[0] else math.pi) + angle
@@ -1558,8 +1650,8 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
     # else a transit, and a cell that no transit leaves last.
     variants = [[_zigzag(cell, rev, right) for rev in (False, True) for right in (False, True)] for cell in cells]
     locals_ = [v for vs in variants for v in vs]
-    entries = [tuple(_rotate([v[0]], angle)[0]) for v in locals_]
-    exits = [tuple(_rotate([v[-1]], angle)[0]) for v in locals_]
+    entries = [tuple(_rotate([v[0]], cell_angles[s // 4])[0]) for s, v in enumerate(locals_)]
+    exits = [tuple(_rotate([v[-1]], cell_angles[s // 4])[0]) for s, v in enumerate(locals_)]
     order = []
     u_turn_joins = set()   # (state, state) joined by a U-turn
     if locals_:
@@ -1572,8 +1664,9 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         join_costs = np.where(np.isfinite(join_costs), join_costs + 2 * params.turn_cost_m, dead)
         for s, a in enumerate(locals_):
             for t, b in enumerate(locals_):
-                if t // 4 != s // 4 and (b[1][0] - b[0][0]) * (a[-2][0] - a[-1][0]) > 0.0:
-                    way = u_turn_way(a[-1], a[-2], b[0])
+                if (t // 4 != s // 4 and cell_angles[t // 4] == cell_angles[s // 4]
+                        and (b[1][0] - b[0][0]) * (a[-2][0] - a[-1][0]) > 0.0):
+                    way = u_turn_way(a[-1], a[-2], b[0], cell_angles[s // 4], cell_steps[s // 4])
                     if way is not None:
                         u_turn_joins.add((s, t))
                         join_costs[s, t] = _polyline_length([exits[s]] + [d for d, _ in way])
@@ -1609,9 +1702,10 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
             continue
         state = what
         ci, variant = divmod(state, 4)
+        cell_angle, cell_step = cell_angles[ci], cell_steps[ci]
         local = list(variants[ci][variant])
         previous = locals_[last] if last is not None else None
-        joined = (last, state) in u_turn_joins and u_turn(previous[-1], previous[-2], local[0])
+        joined = (last, state) in u_turn_joins and u_turn(previous[-1], previous[-2], local[0], cell_angle, cell_step)
         last = None
         # Lane ends are trimmed so that U-turns fit inside the last lap; where a transit joins
         # instead, the lane runs on to its line's end (else a wedge by the lap stays uncut).
@@ -1620,17 +1714,18 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
         following = sequence[n_item + 1] if n_item + 1 < len(sequence) else None
         if following is None or following[0] != "cell" or (state, following[1]) not in u_turn_joins:
             local[-1] = lengthened(local[-1], local[-2], end_trim)
-        if not joined and not go_to(tuple(_rotate([local[0]], angle)[0]), "transit"):
+        if not joined and not go_to(tuple(_rotate([local[0]], cell_angle)[0]), "transit"):
             skipped_cells.append((ci, sum(t1 - t0 for _, t0, t1 in cells[ci]) * spacing))
             continue
-        pts = [tuple(p) for p in _rotate(local, angle)]
+        pts = [tuple(p) for p in _rotate(local, cell_angle)]
         for k in range(1, len(pts)):
             if k % 2 == 1:
-                for disc, yaw, kind in _bends_along(local[k - 1], local[k], trees, bends, angle, cutter):
-                    append(disc, kind, yaw)
+                if cell_angle == angle:
+                    for disc, yaw, kind in _bends_along(local[k - 1], local[k], trees, bends, angle, cutter):
+                        append(disc, kind, yaw)
                 append(pts[k], "lane")
                 continue
-            if u_turn(local[k - 1], local[k - 2], local[k]):
+            if u_turn(local[k - 1], local[k - 2], local[k], cell_angle, cell_step):
                 continue
             route = router.route(path[-1], pts[k])
             if route is None:

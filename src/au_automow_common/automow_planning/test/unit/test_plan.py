@@ -529,3 +529,44 @@ def test_gap_passes_cut_what_the_plans_own_swaths_leave():
     before = LineString(half).buffer(CUTTER.radius).intersection(zones.cut_area).area
     after = LineString(half + fill.disc_path).buffer(CUTTER.radius).intersection(zones.cut_area).area
     assert before < 0.8 * zones.cut_area.area and after > 0.97 * zones.cut_area.area
+
+
+def test_a_strip_beside_a_bed_gets_lanes_of_its_own_along_it():
+    """The lanes along a lawn's long side cross the 3 m strip beside a long bed in short
+    pieces, a U-turn every 2.2 m; that strip's cell gets lanes along the strip instead (fewer
+    lane ends), still joined by U-turns, inside the domain, and the swaths still cover the
+    cuttable area."""
+    from automow_planning.plan import perimeter_laps
+    lawn = [(0, 0), (16, 0), (16, 8), (0, 8)]
+    bed = [(2.0, 2.0), (13.0, 2.0), (13.0, 6.0), (2.0, 6.0)]
+    zones = compute_zones(Perimeter(lawns=[lawn], no_go=[bed]), ZoneParams())
+    params = PlannerParams()
+    plan = plan_mow(zones.safety, zones.cut_area, CUTTER, params, start=(0.5, 0.5), footprint=FOOTPRINT)
+    assert not plan.skipped_cells and not plan.skipped_laps
+    assert abs(math.sin(plan.lane_angle)) < 1e-6   # along the lawn's long side
+    pts = plan.disc_path
+    kinds = [w.kind for w in plan.waypoints]
+    lane_segments = [LineString([pts[i - 1], pts[i]]) for i in range(1, len(pts)) if kinds[i] == "lane"]
+    assert len(lane_segments) == plan.n_lanes
+    across = [s for s in lane_segments if abs(s.coords[1][0] - s.coords[0][0]) < 1e-6]
+    # the strips beside the bed's short sides (x 0 .. 2, 13 .. 16): lanes along them, each one
+    # zigzag joined by U-turns
+    assert all(s.centroid.x < 2.0 or s.centroid.x > 13.0 for s in across)
+    east = [s for s in across if s.centroid.x > 13.0]
+    assert len(east) >= 4
+    for seg in lane_segments:
+        assert seg.within(plan.domain.buffer(1e-6))
+    for i in range(1, len(pts) - 1):
+        if kinds[i] == "lane" and any(LineString([pts[i - 1], pts[i]]).equals(s) for s in east[:-1]):
+            assert kinds[i + 1] == "turn"
+    # fewer lane ends than the lawn's direction gives that strip
+    domain = plan.domain
+    rings, lapped = perimeter_laps(domain, plan.spacing, 1, params.simplify_tolerance)
+    lane_area = shrink(lapped, plan.spacing / 2)
+    along = [l for l in lanes(lane_area, 0.0, plan.spacing) if 2.5 < l[0] < 5.5]
+    assert len(east) < len([s for _, segs in along for s in segs if s[0] > 12.5])
+    cuttable = cuttable_area(zones.cut_area, None, CUTTER, FOOTPRINT, params.body_clearance)
+    target = cuttable.intersection(grow(shrink(zones.cut_area, CUTTER.radius), CUTTER.radius))
+    missed = target.difference(swaths(plan.disc_path, CUTTER))
+    assert missed.area < 0.01 * target.area
+    assert missed.buffer(-0.035).is_empty
