@@ -1575,12 +1575,6 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
                                          params.turn_cost_m, tree_holes)
     cell_steps = [step if a == angle else _line_step([c]) for c, a in zip(cells, cell_angles)]
     n_lanes = sum(len(c) for c in cells)
-    # where a cell's first lane may start when a transit reaches it (run on to its line's end)
-    lane_starts = []
-    for cell, a in zip(cells, cell_angles):
-        for v, t0, t1 in (cell[0], cell[-1]):
-            lane_starts += [tuple(_rotate([(t0 - end_trim, v)], a)[0]), tuple(_rotate([(t1 + end_trim, v)], a)[0])]
-
     skipped_laps = 0
     here = tuple(start) if start is not None else None
     # The lawn's outer edges first, nearest first; the rings inside (around no-go areas and
@@ -1598,15 +1592,6 @@ def plan_mow(zones_safety, zones_cut, cutter: Cutter, params: PlannerParams = Pl
 
         item, (pts, yaws) = min(((it, o) for it in remaining for o in options(it)),
                                 key=lambda c: math.hypot(c[1][0][0][0] - ref[0], c[1][0][0][1] - ref[1]))
-        if not path and lane_starts and item[0] == "ring":
-            # The first lap ends where it starts: beside the lane start nearest the robot, so
-            # the mow goes on from it with one turn (it ended on the edge nearest the robot, and
-            # the robot turned back to the lanes' start beside it: two stops, ~300 degrees).
-            ring_line = LineString(item[1])
-            near = [q for q in lane_starts if ring_line.distance(Point(q)) < spacing + end_trim + 0.1]
-            if near:
-                first = min(near, key=lambda q: math.hypot(q[0] - ref[0], q[1] - ref[1]))
-                pts, yaws = _nearest_ring_start(item[1], first), {}
         remaining.remove(item)
         if not go_to(pts[0], "transit"):
             skipped_laps += 1
