@@ -26,6 +26,8 @@ PARAMETERS = (
     ("steps_per_wheel_rev", None, "microsteps per wheel revolution U = S M delta; default from robot.yaml drive (as the interface node)"),
     ("left_wheel_joint", "left_wheel_joint", "the URDF's continuous joint of the left drive wheel"),
     ("right_wheel_joint", "right_wheel_joint", "the URDF's continuous joint of the right drive wheel"),
+    ("publish_rate", 10.0, "joint_states at most this often [Hz] (0: every stepper_feedback, 20 Hz); "
+                           "robot_state_publisher looks up three parameters on the master for every message"),
 )
 
 
@@ -34,6 +36,7 @@ class WheelJointParams:
     steps_per_wheel_rev: float
     left_wheel_joint: str
     right_wheel_joint: str
+    publish_rate: float = 10.0
 
     @property
     def names(self) -> Tuple[str, str]:
@@ -53,7 +56,10 @@ class WheelJointParams:
         if values["left_wheel_joint"] == values["right_wheel_joint"]:
             raise ParameterError(f"~left_wheel_joint and ~right_wheel_joint: must differ, both are "
                                  f"{values['left_wheel_joint']!r}")
-        return cls(float(steps), values["left_wheel_joint"], values["right_wheel_joint"])
+        rate = values["publish_rate"]
+        if isinstance(rate, bool) or not isinstance(rate, (int, float)) or not math.isfinite(rate) or rate < 0:
+            raise ParameterError(f"~publish_rate: must be a number >= 0 [Hz], got {rate!r}")
+        return cls(float(steps), values["left_wheel_joint"], values["right_wheel_joint"], float(rate))
 
 
 @dataclass(frozen=True)
@@ -67,6 +73,7 @@ class WheelJoints:
 
     def __init__(self, params: WheelJointParams):
         self._params = params
+        self._published_at: Optional[float] = None
         self._last: Optional[Tuple[int, int, float]] = None
         self._steps = [0.0, 0.0]      # steps into the current revolution, [0, U)
         self._velocity = (0.0, 0.0)
@@ -92,6 +99,16 @@ class WheelJoints:
                 self._velocity = (deltas[0] * rad_per_step / dt, deltas[1] * rad_per_step / dt)
         self._last = (left_steps, right_steps, stamp)
         return self.state()
+
+    def due(self, stamp: float) -> bool:
+        """True if a joint_states message is due at ``stamp`` [s] under ``publish_rate`` (then it
+        counts as published); a stamp that went back (a restarted clock) is always due."""
+        rate = self._params.publish_rate
+        last = self._published_at
+        if rate > 0.0 and last is not None and 0.0 <= stamp - last < 1.0 / rate - 1e-9:
+            return False
+        self._published_at = stamp
+        return True
 
     def state(self) -> WheelJointState:
         return WheelJointState((self._angle(self._steps[0]), self._angle(self._steps[1])), self._velocity)

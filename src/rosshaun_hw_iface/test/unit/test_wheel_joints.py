@@ -81,10 +81,19 @@ def test_velocity_is_kept_when_two_counts_share_a_stamp():
     ("steps_per_wheel_rev", True, "~steps_per_wheel_rev"),
     ("left_wheel_joint", "", "~left_wheel_joint: must be a joint name"),
     ("right_wheel_joint", "left_wheel_joint", "must differ"),
+    ("publish_rate", -1.0, "~publish_rate: must be a number >= 0"),
 ])
 def test_bad_parameters_are_named(name, value, message):
     with pytest.raises(ParameterError, match=message):
         params(**{name: value})
+
+
+def test_publish_rate_thins_the_20_hz_feedback_and_zero_keeps_every_message():
+    stamps = [100.0 + 0.05 * i for i in range(40)]            # 2 s of stepper_feedback
+    capped, every = WheelJoints(params(publish_rate=10.0)), WheelJoints(params(publish_rate=0.0))
+    assert sum(capped.due(t) for t in stamps) == 20
+    assert sum(every.due(t) for t in stamps) == 40
+    assert capped.due(5.0)                                    # a clock that went back: due at once
 
 
 def test_joint_state_message_names_and_values():
