@@ -10,7 +10,13 @@ The blade may spin only while all of these hold, checked on every tick:
   after an e-stop, IDLE, SLEEP and INIT are never overridden), and that report is fresh;
 * the robot's pose is fresh (at most ``pose_timeout`` old; a pose that old is carried on to now
   along the robot's motion before the disc is checked) and localization is confident: the
-  largest eigenvalue of amcl's x-y covariance is below ``max_position_variance``.
+  largest eigenvalue of amcl's x-y covariance is below ``max_position_variance``;
+* the scans fit the map (``ScanFitGate``): once amcl's ``~scan_fit`` fell below
+  ``min_scan_fit`` for ``scan_fit_misses`` scans in a row, the blade stays off until a scan fits
+  again. amcl's covariance says how
+  spread its particles are, not whether they are in the right place: a cloud that jumped beside
+  a trunk stays tight while it is metres off (demo session 10, run 1: 301 s of blade outside the
+  cut area, mowing across the lawn and the flower bed while lost).
 
     >>> from shapely.geometry import box
     >>> check = BladeInterlock(box(0, 0, 10, 10), Cutter(0.3, 0.12, 0.0), BladeParams())
@@ -52,9 +58,16 @@ class BladeParams:
     lookahead: float = 0.2               # ~lookahead [s]: the disc must stay inside this far ahead
     yaw_acceleration: float = 1.5        # ~yaw_acceleration [rad/s^2]: a stopped robot may start to turn
                                          # in place this fast (move_base's acc_lim_theta)
+    # ~min_scan_fit: amcl's ~scan_fit (share of a scan's end points on the map's obstacles) below
+    # this switches the blade off until a scan fits again; 0 disables
+    # (bench/amcl's garden lanes on a demo's SLAM map: at amcl's estimate the median fit is 0.95
+    # and 1 % of scans fall below 0.5; 1 m or 45 deg off, 84-89 % do); ~scan_fit_misses such scans
+    # in a row mean lost (one alone, every ~100th scan, would cost the blade 2 s each time)
+    min_scan_fit: float = 0.5
+    scan_fit_misses: int = 2
 
     _RANGES = {"max_position_variance": (1e-6, 100.0), "pose_timeout": (0.01, 10.0), "lookahead": (0.0, 5.0),
-               "yaw_acceleration": (0.0, 100.0),
+               "yaw_acceleration": (0.0, 100.0), "min_scan_fit": (0.0, 1.0), "scan_fit_misses": (1, 100),
                "status_timeout": (0.01, 10.0), "covariance_timeout": (0.1, 3600.0), "rate": (1.0, 100.0)}
 
     @classmethod
@@ -104,6 +117,42 @@ def velocity_between(pose0, pose1, dt):
     return arc / dt, dyaw / dt
 
 
+class ScanFitGate:
+    """Whether the scans fit the map, from amcl's ``~scan_fit`` values: ``misses`` fits in a row
+    below ``min_fit`` latch "lost"; only a fit at or above it clears that. NaN (a scan with too
+    few end points, on open lawn) changes nothing: a robot lost beside a tree stays lost in the
+    open. Before any value (no amcl, or another localization) the scans count as fitting.
+
+    >>> gate = ScanFitGate(0.5, misses=2)
+    >>> gate.feed(0.3); gate.ok
+    True
+    >>> gate.feed(0.2); gate.ok
+    False
+    >>> gate.feed(float("nan")); gate.ok
+    False
+    >>> gate.feed(0.8); gate.ok
+    True
+    """
+
+    def __init__(self, min_fit: float, misses: int = 1):
+        self.min_fit = float(min_fit)
+        self.misses = int(misses)
+        self.ok = True
+        self.last = None
+        self._below = 0
+
+    def feed(self, fit: float) -> None:
+        if math.isnan(fit):
+            return
+        self.last = float(fit)
+        if self.min_fit <= 0.0 or fit >= self.min_fit:
+            self._below, self.ok = 0, True
+            return
+        self._below += 1
+        if self._below >= self.misses:
+            self.ok = False
+
+
 class BladeInterlock:
     def __init__(self, cut_area, cutter: Cutter, params: BladeParams):
         self._cut = cut_area
@@ -117,8 +166,9 @@ class BladeInterlock:
         return self._cut_prepared.contains(centre) and self._outline.distance(centre) >= self._cutter.radius
 
     def decide(self, now, pose, pose_time, state, state_time, variance, variance_time=None,
-               velocity=None) -> Decision:
-        """``velocity``: (v, omega) of base_link [m/s, rad/s], if known, for the look-ahead."""
+               velocity=None, scan_fit: ScanFitGate = None) -> Decision:
+        """``velocity``: (v, omega) of base_link [m/s, rad/s], if known, for the look-ahead;
+        ``scan_fit``: the gate fed with amcl's ~scan_fit, if any."""
         p = self._params
         if state is None or now - state_time > p.status_timeout:
             return Decision(False, "no fresh ardu_status")
@@ -130,6 +180,8 @@ class BladeInterlock:
             return Decision(False, "no localization covariance")
         if not variance < p.max_position_variance:
             return Decision(False, f"localization too uncertain ({variance:.3f} m^2)")
+        if scan_fit is not None and not scan_fit.ok:
+            return Decision(False, f"the scans do not fit the map (fit {scan_fit.last:.2f} < {scan_fit.min_fit:.2f}): lost?")
         if velocity is not None and now > pose_time:
             pose = predict(pose, velocity, now - pose_time)   # where the stale pose's motion took it
         if not self.disc_inside(pose):

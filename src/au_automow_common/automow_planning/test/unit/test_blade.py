@@ -4,8 +4,11 @@ import math
 import pytest
 from shapely.geometry import Polygon
 
-from automow_planning.blade import (MOW, RUN, BladeInterlock, BladeParams, disc_centre, position_variance, predict,
-                                   velocity_between)
+import doctest
+
+from automow_planning import blade
+from automow_planning.blade import (MOW, RUN, BladeInterlock, BladeParams, ScanFitGate, disc_centre, position_variance,
+                                   predict, velocity_between)
 from automow_planning.plan import Cutter
 
 CUTTER = Cutter(0.30, 0.12, 0.0)
@@ -128,3 +131,36 @@ def test_stale_pose_is_carried_on_along_the_motion():
     moved = interlock.decide(10.0, pose, 10.0 - age, MOW, 10.0, 0.01, velocity=(0.2, 0.0))
     assert not moved.on and "not inside" in moved.reason
     assert interlock.decide(10.0, pose, 10.0 - age, MOW, 10.0, 0.01, velocity=(-0.2, 0.0)).on
+
+
+def test_module_doctests():
+    assert doctest.testmod(blade).failed == 0
+
+
+def test_scans_that_stop_fitting_the_map_switch_the_blade_off_until_one_fits_again():
+    gate = ScanFitGate(PARAMS.min_scan_fit, PARAMS.scan_fit_misses)
+    check = BladeInterlock(CUT_AREA, CUTTER, PARAMS)
+
+    def on():
+        return check.decide(10.0, (2.0, 1.0, 0.0), 10.0, MOW, 10.0, 0.01, scan_fit=gate).on
+
+    assert on()                                  # no scan_fit yet: another localization, or none
+    for fit in (0.95, 0.3):                      # a single poor scan: beside a tree, now and then
+        gate.feed(fit)
+        assert on()
+    gate.feed(0.2)                               # two in a row: lost
+    decision = check.decide(10.0, (2.0, 1.0, 0.0), 10.0, MOW, 10.0, 0.01, scan_fit=gate)
+    assert not decision.on and "do not fit the map" in decision.reason and "0.20" in decision.reason
+    for _ in range(5):
+        gate.feed(float("nan"))                  # open lawn, too few end points: still lost
+        assert not on()
+    gate.feed(0.49)
+    assert not on()
+    gate.feed(0.5)
+    assert on()
+
+
+def test_min_scan_fit_zero_disables_the_gate():
+    gate = ScanFitGate(0.0, 1)
+    gate.feed(0.0)
+    assert gate.ok

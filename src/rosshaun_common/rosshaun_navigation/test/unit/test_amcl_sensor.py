@@ -133,3 +133,22 @@ def test_select_beams_keeps_max_range_readings_for_the_beam_model():
     ranges = np.array([1.0, np.inf, 5.0, 7.0, np.nan])
     beams = select_beams(ranges, 0.0, 0.1, 0.1, 5.0, 10, keep_max_range=True)
     assert list(beams.ranges) == [1.0, 5.0, 5.0]
+
+
+def test_scan_fit_counts_end_points_on_the_map_at_the_true_pose_not_at_a_lost_one():
+    # a 6 m room with a wall segment inside; the scan is ray cast from the true pose
+    grid = OccupancyMap.empty(60, 60, 0.1, (0.0, 0.0, 0.0), value=0)
+    grid.data[0, :] = grid.data[-1, :] = grid.data[:, 0] = grid.data[:, -1] = 100
+    grid.data[20:40, 35] = 100
+    model = LaserModel(grid, params())
+    angles = np.linspace(-2.0, 2.0, 81)
+    ranges = model.ray_cast(np.full(81, 2.0), np.full(81, 3.0), 0.3 + angles, 10.0)
+    ranges[:10] = 10.0                       # max-range readings have no end point
+    beams = Beams(ranges, angles, 10.0)
+    points, fitting = model.scan_fit((2.0, 3.0, 0.3), beams, (0.0, 0.0, 0.0), 0.3)
+    assert points == 71 and fitting == 71
+    _, lost = model.scan_fit((2.8, 2.2, 0.9), beams, (0.0, 0.0, 0.0), 0.3)   # 1.1 m and 34 deg off
+    assert lost < 0.5 * points
+    _, near = model.scan_fit((2.1, 3.0, 0.3), beams, (0.0, 0.0, 0.0), 0.3)   # 0.1 m off: still fits
+    assert near > 0.9 * points
+    assert model.scan_fit((2.0, 3.0, 0.3), Beams(np.full(5, 10.0), angles[:5], 10.0), (0.0, 0.0, 0.0), 0.3) == (0, 0)

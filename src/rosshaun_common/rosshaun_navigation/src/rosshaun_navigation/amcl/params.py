@@ -68,6 +68,8 @@ PARAMETERS = {
     "tf_publish_rate": (10.0, "Hz the last map->odom transform is re-published between updates, stamped now + "
                               "transform_tolerance, so that map->base_link follows odometry between the 3sd "
                               "scanner's sweeps 2 s apart (0: only with each scan, as amcl)"),
+    "scan_fit_distance": (0.3, "m, a scan end point this close to an occupied map cell fits the map (~scan_fit)"),
+    "scan_fit_min_points": (10, "end points a scan needs for ~scan_fit (fewer, e.g. on open lawn: NaN, unknown)"),
     "laser_likelihood_temperature": (1.0, "likelihood_field_prob: the product of the beams' likelihoods is raised "
                                           "to 1/this, as if this many beams of a sweep made one independent "
                                           "measurement (1: amcl's product)"),
@@ -123,6 +125,8 @@ class AmclParams:
     absolute_pose_timeout: float = PARAMETERS["absolute_pose_timeout"][0]
     absolute_pose_min_std: float = PARAMETERS["absolute_pose_min_std"][0]
     laser_likelihood_temperature: float = PARAMETERS["laser_likelihood_temperature"][0]
+    scan_fit_distance: float = PARAMETERS["scan_fit_distance"][0]
+    scan_fit_min_points: int = PARAMETERS["scan_fit_min_points"][0]
     tf_publish_rate: float = PARAMETERS["tf_publish_rate"][0]
 
     def __post_init__(self):
@@ -162,6 +166,8 @@ class AmclParams:
         check("absolute_pose_timeout", self.absolute_pose_timeout > 0.0, "must be > 0")
         check("absolute_pose_min_std", self.absolute_pose_min_std > 0.0, "must be > 0")
         check("laser_likelihood_temperature", self.laser_likelihood_temperature >= 1.0, "must be >= 1")
+        check("scan_fit_distance", self.scan_fit_distance > 0.0, "must be > 0")
+        check("scan_fit_min_points", self.scan_fit_min_points >= 1, "must be >= 1")
 
     @classmethod
     def from_params(cls, get):

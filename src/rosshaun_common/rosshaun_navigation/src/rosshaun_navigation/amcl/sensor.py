@@ -125,6 +125,21 @@ class LaserModel:
         row = np.clip((ly * inv + 1.0)[:, None] + s * rc + c * rs, 0.0, rows + 1.0).astype(np.intp)
         return table.take(row * (cols + 2) + col)
 
+    def scan_fit(self, pose, beams, laser_pose, within):
+        """How well a scan fits the map at one ``pose``: (end points, end points within
+        ``within`` m of an occupied cell). Max-range readings have no end point and do not
+        count. A robot that is where it thinks has most end points on mapped obstacles; one
+        that is lost, few, whatever the particles' weights say (they are only relative)."""
+        hits = beams.ranges < beams.range_max
+        if not hits.any():
+            return 0, 0
+        ends = Beams(beams.ranges[hits], beams.bearings[hits], beams.range_max)
+        lx, ly, lyaw = self._laser_poses(np.asarray(pose, dtype=float).reshape(1, 3), laser_pose)
+        angle = lyaw[0] + ends.bearings
+        gx, gy = lx[0] + ends.ranges * np.cos(angle), ly[0] + ends.ranges * np.sin(angle)
+        distance = self.lookup(self.distance, gx, gy, self.max_dist)
+        return int(hits.sum()), int((distance <= within).sum())
+
     def _field_pz(self, poses, beams, laser_pose):
         return self._field_lookup(poses, beams, laser_pose, "pz")
 
