@@ -42,3 +42,12 @@ update_min_a: 0.5236
 # the robot stayed lost for the rest of the mow: the estimate now stays where odometry predicts the
 # robot until another cluster weighs three times as much.
 cluster_switch_ratio: 3.0
+# Lost robot: after 3 scans in a row with under half their end points within 0.3 m of the map's
+# obstacles at the estimate, spread the particles round it (0.5 m, 20 deg) and let the scans pick.
+# bench/amcl's garden lanes on demo session 10 run 1's SLAM map, the cloud thrown 0.8 m / 25 deg
+# off twice: without it amcl never came back (mean error after 7.35 m); with it, back under 0.3 m
+# after 31 and 13 scans (mean error after the throws 0.21 m), and no spread while localized.
+lost_fit: 0.5
+lost_scans: 3
+lost_spread_xy: 0.5
+lost_spread_a: 0.35

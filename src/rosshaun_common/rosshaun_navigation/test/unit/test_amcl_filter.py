@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from rosshaun_navigation.amcl.filter import AbsoluteFix, AugmentedMcl
+from rosshaun_navigation.amcl.filter import AbsoluteFix, AugmentedMcl, LostDetector
 from rosshaun_navigation.amcl.params import AmclParams, ParameterError
 from rosshaun_navigation.amcl.sensor import select_beams
 from rosshaun_navigation.occupancy import OccupancyMap
@@ -220,3 +220,30 @@ def test_a_split_cloud_keeps_the_estimate_where_odometry_predicts_it(ratio, near
     jump = f._update_estimate()
     assert f.estimate.mean[:2] == pytest.approx(expected, abs=0.05)
     assert (jump is not None) == (expected != (2.0, 2.0))
+
+
+def test_lost_detector_spreads_after_scans_in_a_row_that_do_not_fit_and_ignores_open_lawn():
+    detector = LostDetector(min_fit=0.5, scans=3, min_points=10)
+    assert [detector.feed(40, 10), detector.feed(40, 10)] == [False, False]
+    assert not detector.feed(5, 0)                 # too few end points: says nothing, keeps the count
+    assert not detector.feed(40, 30)               # a scan that fits starts the count afresh
+    assert [detector.feed(40, 19) for _ in range(3)] == [False, False, True]
+    assert not detector.feed(40, 0)                # counts afresh after a spread
+    assert not any(LostDetector(0.0, 1, 10).feed(40, 0) for _ in range(5))   # 0 disables
+
+
+def test_a_filter_thrown_off_beside_its_true_pose_finds_it_again_after_a_spread():
+    truth = np.array([2.0, 2.5, 0.3])
+    filt = make(seed=3)
+    filt.init_gaussian(truth, np.diag([0.01, 0.01, 0.003]))
+    filt.update(truth, scan(filt, truth), (0.0, 0.0, 0.0), force=True)   # odometry = truth here
+    filt.init_gaussian(truth + [0.6, -0.5, 0.4], np.diag([0.01, 0.01, 0.003]))
+    filt.update(truth, scan(filt, truth), (0.0, 0.0, 0.0), force=True)
+    assert np.hypot(*(filt.estimate.mean[:2] - truth[:2])) > 0.5      # a tight cloud stays wrong
+    filt.spread_around_estimate(0.5, 0.35)
+    for _ in range(10):                                                # drives on, 0.2 m a scan
+        truth = truth + [0.2 * math.cos(truth[2]), 0.2 * math.sin(truth[2]), 0.0]
+        filt.update(truth, scan(filt, truth), (0.0, 0.0, 0.0))
+    # (seeds 0-3: 0.76 m / 23 deg -> 0.01-0.04 m / 1.1-1.7 deg; the tempered weights take ~8 scans)
+    assert np.hypot(*(filt.estimate.mean[:2] - truth[:2])) < 0.1
+    assert abs(filt.estimate.mean[2] - truth[2]) < math.radians(4.0)

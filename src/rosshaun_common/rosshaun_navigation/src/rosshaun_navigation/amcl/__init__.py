@@ -4,9 +4,9 @@ Modules: ``params`` (amcl's parameters), ``motion`` (odometry models), ``sensor`
 models), ``kld`` (KLD-sampling bound and bins), ``cluster`` (pose estimate), ``filter`` (the
 filter). The node is ``nodes/amcl``.
 """
-from .filter import AbsoluteFix, AugmentedMcl, PoseJump, UpdateReport
+from .filter import AbsoluteFix, AugmentedMcl, LostDetector, PoseJump, UpdateReport
 from .params import AmclParams, ParameterError
 from .sensor import Beams, LaserModel, select_beams
 
-__all__ = ["AbsoluteFix", "AugmentedMcl", "PoseJump", "UpdateReport", "AmclParams", "ParameterError",
+__all__ = ["AbsoluteFix", "AugmentedMcl", "LostDetector", "PoseJump", "UpdateReport", "AmclParams", "ParameterError",
            "Beams", "LaserModel", "select_beams"]

@@ -86,6 +86,31 @@ def relative(a, b):
     return np.array([c * dx + s * dy, -s * dx + c * dy, float(angle_diff(b[2] - a[2], 0.0))])
 
 
+class LostDetector:
+    """Scans that do not fit the map at the published estimate (``LaserModel.scan_fit``): after
+    ``scans`` of them in a row ``feed`` says to spread the particles, then counts afresh. A scan
+    with fewer than ``min_points`` end points (open lawn) says nothing either way. amcl's own
+    recovery (``recovery_alpha_*``) throws random particles over the whole map when the weights
+    drop; on a small lawn of look-alike fences that threw the estimate across the lawn, and a
+    cloud that jumped beside a tree keeps high relative weights while metres off."""
+
+    def __init__(self, min_fit: float, scans: int, min_points: int):
+        self.min_fit, self.scans, self.min_points = float(min_fit), int(scans), int(min_points)
+        self.misses = 0
+
+    def feed(self, points: int, fitting: int) -> bool:
+        if self.min_fit <= 0.0 or points < self.min_points:
+            return False
+        if fitting >= self.min_fit * points:
+            self.misses = 0
+            return False
+        self.misses += 1
+        if self.misses >= self.scans:
+            self.misses = 0
+            return True
+        return False
+
+
 class AugmentedMcl:
     """The particle filter. ``rng`` is a ``numpy.random.Generator`` (seed it to repeat a run)."""
 
@@ -126,6 +151,12 @@ class AugmentedMcl:
         poses = self.rng.multivariate_normal(np.asarray(mean, dtype=float), cov, size=n, method="cholesky")
         poses[:, 2] = angle_diff(poses[:, 2], 0.0)
         return self._reset(poses, cause)
+
+    def spread_around_estimate(self, std_xy, std_a, cause="lost"):
+        """max_particles particles round the current estimate (a local re-localization)."""
+        if self.estimate is None:
+            return None
+        return self.init_gaussian(self.estimate.mean, np.diag([std_xy ** 2, std_xy ** 2, std_a ** 2]), cause)
 
     def init_uniform(self, cause="global localization"):
         """max_particles particles spread uniformly over the map's free cells (amcl's

@@ -70,6 +70,11 @@ PARAMETERS = {
                               "scanner's sweeps 2 s apart (0: only with each scan, as amcl)"),
     "scan_fit_distance": (0.3, "m, a scan end point this close to an occupied map cell fits the map (~scan_fit)"),
     "scan_fit_min_points": (10, "end points a scan needs for ~scan_fit (fewer, e.g. on open lawn: NaN, unknown)"),
+    "lost_fit": (0.0, "a scan whose ~scan_fit is below this does not fit the map; ~lost_scans of them in a row "
+                      "spread the particles round the estimate (a local re-localization; 0 disables)"),
+    "lost_scans": (3, "scans in a row that do not fit the map before the particles are spread"),
+    "lost_spread_xy": (0.5, "m, standard deviation in x and y of the spread round the estimate"),
+    "lost_spread_a": (0.35, "rad, standard deviation in yaw of the spread round the estimate"),
     "laser_likelihood_temperature": (1.0, "likelihood_field_prob: the product of the beams' likelihoods is raised "
                                           "to 1/this, as if this many beams of a sweep made one independent "
                                           "measurement (1: amcl's product)"),
@@ -127,6 +132,10 @@ class AmclParams:
     laser_likelihood_temperature: float = PARAMETERS["laser_likelihood_temperature"][0]
     scan_fit_distance: float = PARAMETERS["scan_fit_distance"][0]
     scan_fit_min_points: int = PARAMETERS["scan_fit_min_points"][0]
+    lost_fit: float = PARAMETERS["lost_fit"][0]
+    lost_scans: int = PARAMETERS["lost_scans"][0]
+    lost_spread_xy: float = PARAMETERS["lost_spread_xy"][0]
+    lost_spread_a: float = PARAMETERS["lost_spread_a"][0]
     tf_publish_rate: float = PARAMETERS["tf_publish_rate"][0]
 
     def __post_init__(self):
@@ -168,6 +177,10 @@ class AmclParams:
         check("laser_likelihood_temperature", self.laser_likelihood_temperature >= 1.0, "must be >= 1")
         check("scan_fit_distance", self.scan_fit_distance > 0.0, "must be > 0")
         check("scan_fit_min_points", self.scan_fit_min_points >= 1, "must be >= 1")
+        check("lost_fit", 0.0 <= self.lost_fit <= 1.0, "must be in [0, 1]")
+        check("lost_scans", self.lost_scans >= 1, "must be >= 1")
+        check("lost_spread_xy", self.lost_spread_xy > 0.0, "must be > 0")
+        check("lost_spread_a", self.lost_spread_a > 0.0, "must be > 0")
 
     @classmethod
     def from_params(cls, get):
