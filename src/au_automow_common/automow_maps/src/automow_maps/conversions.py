@@ -59,12 +59,19 @@ def points_marker(points, frame_id, ns, colour, marker_id=0, size=0.15, stamp=No
     return m
 
 
+def _yaw(q):
+    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+
+
 def transform_to_pose(transform):
     """(x, y, yaw) of a geometry_msgs/TransformStamped (e.g. map -> base_link)."""
     t = transform.transform.translation
-    q = transform.transform.rotation
-    yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-    return t.x, t.y, yaw
+    return t.x, t.y, _yaw(transform.transform.rotation)
+
+
+def pose_of(pose):
+    """(x, y, yaw) of a geometry_msgs/Pose (e.g. one of a nav_msgs/Path's)."""
+    return pose.position.x, pose.position.y, _yaw(pose.orientation)
 
 
 def line_marker(points, frame_id, ns, colour, marker_id=0, width=0.05, stamp=None):

@@ -10,9 +10,24 @@ inside that loop the island's edge lies, so the saved outline is the loop shrunk
     ...     _ = rec.add_corner(x, y)
     >>> [len(p.corners) for p in rec.polygons]
     [4]
+
+A corner pressed while SLAM is still mapping is where the robot stood in the map as it was
+then; SLAM keeps correcting the map after that (a loop closure, the best particle changing), and
+the saved map is the corrected one. So each corner also remembers where it lay relative to the
+newest pose of SLAM's trajectory (``Anchor``: that pose's stamp and the corner in its frame), and
+``reanchor`` puts it back beside the same pose of the final, corrected trajectory before saving::
+
+    >>> rec = Recorder()
+    >>> _ = rec.add_corner(2.0, 1.0, anchor_to((1.0, 1.0, 0.0), 2.0, 1.0, stamp=10.0))
+    >>> rec.reanchor({10.0: (1.0, 1.5, math.pi / 2)})  # that pose, finally: 0.5 m north, turned left
+    [1.8027756377319946]
+    >>> [(round(x, 6), round(y, 6)) for x, y in rec.polygons[0].corners]
+    [(1.0, 2.5)]
 """
+import bisect
+import math
 from dataclasses import dataclass, field
-from typing import List, Tuple
+from typing import Dict, List, Optional, Tuple
 
 from .geometry import ZoneError, clean_polygon, polygons_of, shrink
 from .zones import Perimeter
@@ -20,10 +35,36 @@ from .zones import Perimeter
 KINDS = ("lawn", "no_go")
 
 
+@dataclass(frozen=True)
+class Anchor:
+    """A corner relative to one pose of SLAM's trajectory: that pose's stamp [s] and the corner
+    in its frame (x ahead, y left) [m]."""
+
+    stamp: float
+    x: float
+    y: float
+
+
+def anchor_to(pose, x, y, stamp) -> Anchor:
+    """The corner (x, y) in the frame of trajectory ``pose`` (x, y, yaw), stamped ``stamp``."""
+    px, py, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    dx, dy = x - px, y - py
+    return Anchor(float(stamp), c * dx + s * dy, -s * dx + c * dy)
+
+
+def place(anchor: Anchor, pose) -> Tuple[float, float]:
+    """The anchored corner beside trajectory ``pose`` (x, y, yaw)."""
+    px, py, yaw = pose
+    c, s = math.cos(yaw), math.sin(yaw)
+    return px + c * anchor.x - s * anchor.y, py + s * anchor.x + c * anchor.y
+
+
 @dataclass
 class RecordedPolygon:
     kind: str
     corners: List[Tuple[float, float]] = field(default_factory=list)
+    anchors: List[Optional[Anchor]] = field(default_factory=list)   # one per corner (None: none)
 
 
 class Recorder:
@@ -39,16 +80,37 @@ class Recorder:
     def current(self) -> RecordedPolygon:
         return self.polygons[-1]
 
-    def add_corner(self, x, y) -> bool:
-        """Store (x, y) as the current polygon's next corner; False (ignored) if it is within
-        ``min_corner_distance`` of the previous one (a double press)."""
+    def add_corner(self, x, y, anchor: Optional[Anchor] = None) -> bool:
+        """Store (x, y) as the current polygon's next corner, with its ``anchor`` on SLAM's
+        trajectory if known; False (ignored) if it is within ``min_corner_distance`` of the
+        previous one (a double press)."""
         corners = self.current.corners
         if corners:
             px, py = corners[-1]
             if ((x - px) ** 2 + (y - py) ** 2) ** 0.5 < self.min_corner_distance:
                 return False
         corners.append((float(x), float(y)))
+        self.current.anchors.append(anchor)
         return True
+
+    def reanchor(self, trajectory: Dict[float, Tuple[float, float, float]], tolerance: float = 1e-3) -> List[float]:
+        """Move every anchored corner beside its pose in ``trajectory`` (stamp -> (x, y, yaw), the
+        final corrected one); corners without an anchor, or whose pose is not in it (within
+        ``tolerance`` s), stay. Returns how far each moved corner moved [m]."""
+        stamps = sorted(trajectory)
+        moved = []
+        for poly in self.polygons:
+            for i, anchor in enumerate(poly.anchors):
+                if anchor is None or not stamps:
+                    continue
+                k = bisect.bisect_left(stamps, anchor.stamp)
+                near = min((stamps[j] for j in (k - 1, k) if 0 <= j < len(stamps)), key=lambda t: abs(t - anchor.stamp))
+                if abs(near - anchor.stamp) > tolerance:
+                    continue
+                x, y = place(anchor, trajectory[near])
+                moved.append(math.hypot(x - poly.corners[i][0], y - poly.corners[i][1]))
+                poly.corners[i] = (float(x), float(y))
+        return moved
 
     def start_polygon(self, kind):
         if kind not in KINDS:
@@ -62,6 +124,7 @@ class Recorder:
         """Drop the last corner (of the current polygon); False if there is none."""
         if self.current.corners:
             self.current.corners.pop()
+            self.current.anchors.pop()
             return True
         if len(self.polygons) > 1:
             self.polygons.pop()

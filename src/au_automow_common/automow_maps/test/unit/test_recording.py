@@ -79,3 +79,40 @@ def test_no_go_loop_smaller_than_the_inset_is_refused_by_name():
         _record_lawn_and_island(Recorder(no_go_inset=0.6), [(3, 2), (4, 2), (4, 3), (3, 3)])
     with pytest.raises(ValueError, match="no_go_inset"):
         Recorder(no_go_inset=-0.1)
+
+
+def test_corners_are_put_back_beside_their_poses_of_the_corrected_trajectory():
+    import doctest
+    import math
+
+    from automow_maps import recording
+    from automow_maps.recording import anchor_to
+
+    assert doctest.testmod(recording).failed == 0
+    # online: the robot's newest SLAM poses as it pressed X at three corners, slightly off the
+    # corner (odometry since the last processed scan)
+    online = {1.0: (0.0, 0.0, 0.0), 2.0: (5.0, 0.0, math.pi / 2), 3.0: (5.0, 4.0, math.pi)}
+    corners = [(0.1, 0.0), (5.0, 0.1), (4.9, 4.0)]
+    rec = Recorder()
+    for (stamp, pose), (x, y) in zip(online.items(), corners):
+        assert rec.add_corner(x, y, anchor_to(pose, x, y, stamp))
+    rec.add_corner(0.0, 4.0)                     # a corner pressed with no trajectory: stays
+    # SLAM corrected the history: the second and third poses lie 0.3 m further north
+    final = {1.0: (0.0, 0.0, 0.0), 2.0: (5.0, 0.3, math.pi / 2), 3.0: (5.0, 4.3, math.pi), 4.0: (0.0, 4.3, 0.0)}
+    moved = rec.reanchor(final)
+    assert moved == pytest.approx([0.0, 0.3, 0.3])
+    assert rec.polygons[0].corners == pytest.approx([(0.1, 0.0), (5.0, 0.4), (4.9, 4.3), (0.0, 4.0)])
+    # a stamp the trajectory no longer holds (or another SLAM): the corner stays where it was
+    rec2 = Recorder()
+    rec2.add_corner(1.0, 1.0, anchor_to((0.0, 0.0, 0.0), 1.0, 1.0, 7.5))
+    assert rec2.reanchor(final) == [] and rec2.polygons[0].corners == [(1.0, 1.0)]
+
+
+def test_undo_drops_the_corners_anchor_too():
+    from automow_maps.recording import anchor_to
+
+    rec = Recorder()
+    rec.add_corner(0.0, 0.0, anchor_to((0.0, 0.0, 0.0), 0.0, 0.0, 1.0))
+    rec.add_corner(1.0, 0.0)
+    assert rec.undo()
+    assert len(rec.polygons[0].corners) == len(rec.polygons[0].anchors) == 1
