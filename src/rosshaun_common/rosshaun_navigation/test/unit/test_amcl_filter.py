@@ -247,3 +247,21 @@ def test_a_filter_thrown_off_beside_its_true_pose_finds_it_again_after_a_spread(
     # (seeds 0-3: 0.76 m / 23 deg -> 0.01-0.04 m / 1.1-1.7 deg; the tempered weights take ~8 scans)
     assert np.hypot(*(filt.estimate.mean[:2] - truth[:2])) < 0.1
     assert abs(filt.estimate.mean[2] - truth[2]) < math.radians(4.0)
+
+
+def test_check_fit_spreads_the_particles_after_lost_scans_poor_fits_at_the_published_estimate():
+    truth = np.array([2.0, 2.5, 0.3])
+    filt = make(seed=3, lost_fit=0.5, lost_scans=2)
+    every = lambda pose: select_beams(filt.laser.ray_cast(np.full(BEARINGS.shape, pose[0]), np.full(BEARINGS.shape, pose[1]),
+                                                          pose[2] + BEARINGS, 5.0),
+                                      BEARINGS[0], BEARINGS[1] - BEARINGS[0], 0.05, 5.0, len(BEARINGS), keep_max_range=False)
+    assert filt.check_fit(truth, every(truth), scan(filt, truth), (0.0, 0.0, 0.0)) == (0, 0, None)   # no update yet
+    filt.init_gaussian(truth, np.diag([0.01, 0.01, 0.003]))
+    filt.update(truth, scan(filt, truth), (0.0, 0.0, 0.0), force=True)
+    points, fitting, spread = filt.check_fit(truth, every(truth), scan(filt, truth), (0.0, 0.0, 0.0))
+    assert spread is None and fitting > 0.9 * points
+    filt.init_gaussian(truth + [0.6, -0.5, 0.4], np.diag([0.01, 0.01, 0.003]))
+    first = filt.check_fit(truth, every(truth), scan(filt, truth), (0.0, 0.0, 0.0))
+    assert first[2] is None and first[1] < 0.5 * first[0]
+    points, fitting, spread = filt.check_fit(truth, every(truth), scan(filt, truth), (0.0, 0.0, 0.0))
+    assert spread is not None and spread.updated and len(filt.poses) >= filt.params.min_particles

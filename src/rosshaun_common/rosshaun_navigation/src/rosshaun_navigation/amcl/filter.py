@@ -129,6 +129,7 @@ class AugmentedMcl:
         self.fix_used = True
         self._pending_causes = []
         self._estimate_odom = None
+        self.lost = LostDetector(params.lost_fit, params.lost_scans, params.scan_fit_min_points)
         self.set_map(grid)
 
     # --- map and initialisation ----------------------------------------------------------
@@ -303,6 +304,22 @@ class AugmentedMcl:
             self._pending_causes.append(
                 f"recovery: {injected} random particles injected {source} (w_fast/w_slow = {self.w_fast / self.w_slow:.3f})")
         return injected
+
+    def check_fit(self, odom_pose, end_points, beams, laser_pose, now=0.0):
+        """How a scan fits the map at the estimate published for it (the last update's pose
+        carried on by odometry to ``odom_pose``): (end points, end points on the map's obstacles,
+        the UpdateReport of a spread or None). ``end_points``: the scan's beams short of max
+        range (``select_beams`` with every beam). After ``lost_scans`` poor fits in a row the
+        particles are spread round the estimate and weighed with this scan's ``beams`` at once.
+        (0, 0, None) before the first update."""
+        if self.odom is None or self.estimate is None:
+            return 0, 0, None
+        pose = compose(self.estimate.mean, relative(self.odom, np.asarray(odom_pose, dtype=float)))
+        points, fitting = self.laser.scan_fit(pose, end_points, laser_pose, self.params.scan_fit_distance)
+        if not self.lost.feed(points, fitting):
+            return points, fitting, None
+        self.spread_around_estimate(self.params.lost_spread_xy, self.params.lost_spread_a)
+        return points, fitting, self.update(odom_pose, beams, laser_pose, now, force=True)
 
     def nomotion_update(self, beams, laser_pose, now=0.0):
         """amcl's request_nomotion_update: a sensor update and resampling without moving."""
