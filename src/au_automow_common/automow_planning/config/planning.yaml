@@ -36,7 +36,8 @@ path_planner:
   # to the passes' 1.27 (0.15: 6 spurs, +0.15 m^2; 0.05: 10 spurs, +0.68 m^2, but 0.05 on a ring
   # had move_base stuck beside the cherry tree in session 7).
   touch_up_spur_min_area: 0.02
-  touch_up_spur_clearance: 0.10
+  touch_up_spur_clearance: 0.05
+  touch_up_spur_rounds: 2
 cutter_control:
   # [m^2]; 0.04 (0.2 m std) switched the blade off for 16 % of the demo's mow in the open lawn,
   # where amcl's cloud is wide (its true error was 0.23-0.31 m RMSE throughout). The cut area lies

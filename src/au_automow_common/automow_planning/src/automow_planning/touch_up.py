@@ -51,13 +51,22 @@ class TouchUpParams:
     touch_up_spur_min_area: float = 0.0
     # ~touch_up_spur_clearance [m]: those spurs' body clearance to an occupied map cell
     touch_up_spur_clearance: float = 0.15
+    # ~touch_up_spur_rounds: how many of the last rounds plan spurs (1: the last only); a later
+    # round's passes and spurs then go over what an earlier round's spurs missed
+    touch_up_spur_rounds: int = 1
 
     _RANGES = {"touch_up_passes": (0, 10), "touch_up_min_area": (0.0, 100.0), "touch_up_extend": (0.0, 1.0),
-               "touch_up_spur_min_area": (0.0, 100.0), "touch_up_spur_clearance": (0.0, 2.0)}
+               "touch_up_spur_min_area": (0.0, 100.0), "touch_up_spur_clearance": (0.0, 2.0),
+               "touch_up_spur_rounds": (1, 10)}
 
     @classmethod
     def from_params(cls, get):
         return read_ranged_params(cls, get)
+
+    def spurs_in_round(self, round_number: int) -> bool:
+        """Whether touch-up round ``round_number`` (1 = the first) plans spurs."""
+        return (self.touch_up_spur_min_area > 0.0
+                and round_number > self.touch_up_passes - self.touch_up_spur_rounds)
 
 
 @dataclass

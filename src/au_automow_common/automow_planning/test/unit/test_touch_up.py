@@ -197,6 +197,15 @@ def test_touch_up_spurs_are_backed_out_of_along_their_own_line(ring_round_a_tree
             assert (w.x, w.y) == pytest.approx((entry.x, entry.y))
 
 
+def test_spurs_go_into_the_last_spur_rounds_only_when_enabled():
+    rounds = TouchUpParams(touch_up_passes=3, touch_up_spur_min_area=0.02, touch_up_spur_rounds=2)
+    assert [rounds.spurs_in_round(n) for n in (1, 2, 3)] == [False, True, True]
+    last_only = TouchUpParams(touch_up_passes=3, touch_up_spur_min_area=0.02)
+    assert [last_only.spurs_in_round(n) for n in (1, 2, 3)] == [False, False, True]
+    disabled = TouchUpParams(touch_up_passes=3, touch_up_spur_rounds=3)
+    assert not any(disabled.spurs_in_round(n) for n in (1, 2, 3))
+
+
 def test_touch_up_spur_params_are_range_checked():
     get = {"~touch_up_spur_clearance": -0.1}.get
     with pytest.raises(ValueError, match="touch_up_spur_clearance"):
