@@ -197,8 +197,12 @@ def obstacles_from_map(grid, threshold=65, min_size=0.0):
     With ``min_size``, an isolated obstacle narrower than that (its bounding circle's diameter;
     no other obstacle within ``min_size`` of it) also gets a disc ``min_size`` wide round its
     centre: a trunk the scanner saw from a distance is often one or two cells of its near side in
-    the SLAM map, and lanes planned round those cells ran into the real trunk behind them (demo session 9: garden_default's apple tree as one
-    cell; move_base stuck beside it, amcl lost in the recoveries)."""
+    the SLAM map, and lanes planned round those cells ran into the real trunk behind them (demo
+    session 9: garden_default's apple tree as one cell; move_base stuck beside it, amcl lost in
+    the recoveries). An obstacle mapped all round (``_seen_all_round``: a trunk the mapping drive
+    circled, a ground-truth map) keeps its cells as mapped: there is no unseen back to guard, and
+    the disc would keep the blade off a ring of lawn round it for nothing (small_lawn's tree,
+    0.24 m across: 0.08 m more ring, 0.18 m^2 of its 4.8 m^2 cuttable area)."""
     occupied = np.asarray(grid.data) >= threshold
     boxes = []
     res = grid.resolution
@@ -218,6 +222,9 @@ def obstacles_from_map(grid, threshold=65, min_size=0.0):
     blobs = polygons_of(obstacles)
     others = cKDTree(np.array([xy for blob in blobs for xy in blob.exterior.coords]))
     owner = np.concatenate([np.full(len(blob.exterior.coords), i) for i, blob in enumerate(blobs)])
+    rows, cols = np.nonzero(occupied)
+    mx, my = (cols + 0.5) * res, (rows + 0.5) * res
+    cells = cKDTree(np.column_stack((ox + c * mx - s * my, oy + s * mx + c * my)))
     grown = [obstacles]
     for i, blob in enumerate(blobs):
         centre = blob.centroid
@@ -229,8 +236,30 @@ def obstacles_from_map(grid, threshold=65, min_size=0.0):
         near = others.query_ball_point((centre.x, centre.y), reach + min_size)
         if any(owner[j] != i for j in near):
             continue
+        if _seen_all_round(cells.data[cells.query_ball_point((centre.x, centre.y), reach)]):
+            continue
         grown.append(centre.buffer(min_size / 2.0, 16))
     return union(grown)
+
+
+SEEN_ALL_ROUND_CELLS = 6          # fewer occupied cells are a glimpse, whatever their spread
+SEEN_ALL_ROUND_MAX_GAP = 120.0    # [deg] the widest bearing with no cell, round the obstacle
+
+
+def _seen_all_round(centres) -> bool:
+    """Whether an obstacle's occupied cell centres (N x 2) surround it: at least
+    SEEN_ALL_ROUND_CELLS of them, and from the centre of the circle fitted through them (a
+    trunk's middle, whatever part of its outline is mapped; the blob's middle if it is solid) no
+    bearing without a cell wider than SEEN_ALL_ROUND_MAX_GAP. The near side alone, at most a half
+    circle, leaves 180 deg (less the cells' quantisation) uncovered."""
+    if len(centres) < SEEN_ALL_ROUND_CELLS:
+        return False
+    x, y = centres[:, 0] - centres[:, 0].mean(), centres[:, 1] - centres[:, 1].mean()
+    # algebraic (Kasa) circle fit: x^2 + y^2 + D x + E y + F = 0
+    (d, e, _), *_ = np.linalg.lstsq(np.column_stack((x, y, np.ones_like(x))), -(x * x + y * y), rcond=None)
+    bearings = np.sort(np.degrees(np.arctan2(y + e / 2.0, x + d / 2.0)))
+    gaps = np.diff(np.concatenate((bearings, [bearings[0] + 360.0])))
+    return bool(gaps.max() <= SEEN_ALL_ROUND_MAX_GAP)
 
 
 def mow_domain(safety, cut_area, cutter: Cutter, obstacles=None, obstacle_clearance=0.0, tracking_margin=0.0):

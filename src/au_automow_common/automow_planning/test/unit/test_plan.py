@@ -58,6 +58,25 @@ def test_small_isolated_obstacles_grow_to_the_minimum_size_and_large_ones_stay()
     assert obstacles_from_map(grid, min_size=0.0).equals(plain)
 
 
+def _trunk_outline(grid, cx, cy, radius, bearings):
+    """Marks the cells of a trunk's outline at the given bearings [deg] (what the scanner saw)."""
+    for bearing in bearings:
+        a = math.radians(bearing)
+        col, row = grid.world_to_cell(cx + radius * math.cos(a), cy + radius * math.sin(a))
+        grid.data[row, col] = OCCUPIED
+
+
+def test_a_trunk_mapped_all_round_stays_as_mapped_and_its_near_side_alone_grows():
+    all_round = OccupancyMap.empty(width=100, height=100, resolution=0.05, origin=(0.0, 0.0, 0.0), value=FREE)
+    _trunk_outline(all_round, 2.5, 2.5, 0.12, range(0, 360, 15))
+    assert obstacles_from_map(all_round, min_size=0.4).equals(obstacles_from_map(all_round))
+    near_side = OccupancyMap.empty(width=100, height=100, resolution=0.05, origin=(0.0, 0.0, 0.0), value=FREE)
+    _trunk_outline(near_side, 2.5, 2.5, 0.12, range(180, 361, 15))   # seen from the south only
+    grown = obstacles_from_map(near_side, min_size=0.4)
+    assert grown.area > obstacles_from_map(near_side).area + 0.05
+    assert grown.contains(Point(2.5, 2.62))                         # the unseen back is kept off
+
+
 def test_scattered_cells_of_one_obstacle_stay_as_mapped():
     grid = _map_with_tree(cx=2.0, cy=3.0, half=0.025)
     for dx, dy in ((0.2, 0.0), (0.1, 0.2), (-0.1, 0.25)):          # a shrub's cells, 0.2 m apart
