@@ -12,7 +12,8 @@ path_planner:
   # with the tree as the live scans saw it (56 stuck recoveries, then amcl lost the robot 1.8 m ->
   # 7 m: session 7's demo 2); a plan of that map covers 96.4 % of its cut area (0.05: 97.7 %).
   body_clearance: 0.15
-  # [m] isolated map obstacles narrower than this are planned round as a disc this wide. The
+  # [m] isolated map obstacles narrower than this, unless mapped all round, are planned round as
+  # a disc this wide. The
   # mapping drive passes garden_default's apple tree (0.30 m trunk) 2 m off, and in both of
   # session 9's first runs the SLAM map had it as one cell: the lanes round that cell ran into
   # the real trunk behind it, move_base stalled there (bumper contact, recoveries) and amcl lost
@@ -29,12 +30,13 @@ path_planner:
   # session 8's final coverage map: 20 passes, 34 m, its swaths cover 1.27 m^2 (2.5 %) of what
   # was truly left uncut, if driven exactly.
   touch_up_passes: 3
-  # The last round then drives spurs (straight in, backed straight out: move_base's reverse leg)
-  # at 0.10 m body clearance, not 0.15, into what no pass reaches: the rings round the trunks and
-  # the shrub, which the demo judges at 0.05 (cuttable_area) and no lap or pass at 0.15 reaches.
-  # Over session 8's final map: 8 spurs (+17 m) add 0.40 m^2 (0.8 %) of the truly uncut ground
-  # to the passes' 1.27 (0.15: 6 spurs, +0.15 m^2; 0.05: 10 spurs, +0.68 m^2, but 0.05 on a ring
-  # had move_base stuck beside the cherry tree in session 7).
+  # The last two rounds then drive spurs (straight in, backed straight out: move_base's reverse
+  # leg) at 0.05 m body clearance, not the plan's 0.15, into what no pass reaches: the rings round
+  # the trunks and the shrub, which the demo judges at 0.05 (cuttable_area). Over session 8's
+  # final map spurs add 0.40 m^2 of the truly uncut ground at 0.10 (0.15: +0.15, 0.05: +0.68);
+  # over session 10 run 3's final map the robot's own judged share goes 0.960 -> 0.965 at 0.10
+  # and 0.972 at 0.05. Session 7's move_base stuck beside the cherry tree was a ring at 0.05, not
+  # a straight leg. The second spur round goes over what the first one's spurs missed.
   touch_up_spur_min_area: 0.02
   touch_up_spur_clearance: 0.05
   touch_up_spur_rounds: 2
