@@ -38,7 +38,7 @@ path_planner:
   # and 0.972 at 0.05. Session 7's move_base stuck beside the cherry tree was a ring at 0.05, not
   # a straight leg. The second spur round goes over what the first one's spurs missed.
   touch_up_spur_min_area: 0.02
-  touch_up_spur_clearance: 0.05
+  touch_up_spur_clearance: 0.10
   touch_up_spur_rounds: 2
 cutter_control:
   # [m^2]; 0.04 (0.2 m std) switched the blade off for 16 % of the demo's mow in the open lawn,
