@@ -34,7 +34,10 @@ the blade while on), rate_m2_per_h (cuttable area cut per hour of run), rate_fra
 (rate / (cruise speed x cut width)), random_time_to_95_s / random_time_to_99_s (mean; null if
 the cap was reached first), blade_on_outside_cut_area (physics steps, all runs),
 boundary_crossings (base_link leaving the boundary, all runs). COVERAGE_BENCH_DUMP=<prefix>
-saves each planned run's grass raster to <prefix>_<seed>.npz.
+saves each planned run's grass raster to <prefix>_<seed>.npz. Each planned run logs where its
+time went per run of waypoints of one kind (each lane, U-turn, lap or ring, transit: count,
+seconds, metres, the turning in place before them); COVERAGE_BENCH_RUNS=<prefix> writes those
+runs to <prefix>_<seed>.json.
 
     ./rosshaun bench coverage [--seeds 0 1 2] [--random-cap-s 28800] [--world garden_default] [--jobs 3]
                               [--skip-random] [--full-stack-report out/report.json]
@@ -251,14 +254,16 @@ def _turn_in_place(sim, target, deadline, spent):
     return False
 
 
-def follow(sim, waypoints, max_time, spent=None):
+def follow(sim, waypoints, max_time, spent=None, runs=None):
     """Drive base_link along the waypoints' polyline the way a path-following local planner
     would (the plan's lane ends are goals, points in between only shape the path): heading and
     lateral error feedback plus the path's curvature, at cruise speed where straight, slower on
     arcs (yaw rate <= TURN_RATE), braking to a stop only at vertices that turn by more than
     CORNER, where it turns in place. A stretch between stops not done within 30 s + 10 s/m
     (path_planner's default goal timeout) is given up; returns how many were. ``spent`` (a dict)
-    sums the time driven on each kind of waypoint, turning in place and the number of stops."""
+    sums the time driven on each kind of waypoint, turning in place and the number of stops;
+    ``runs`` (a list) gets one dict per run of consecutive waypoints of one kind (a lane, a
+    U-turn, a ring, a transit): kind, start, length, time driven, turning in place before it."""
     dims = sim.dims
     spent = {} if spent is None else spent
     # move_base takes the robot from wherever it stands to the first waypoint: straight, here
@@ -267,14 +272,26 @@ def follow(sim, waypoints, max_time, spent=None):
                                                                           + list(waypoints))
     given_up = 0
     n = len(lengths)
+    run_of = np.cumsum([0] + [int(a != b) for a, b in zip(kinds[:-1], kinds[1:])])
+    if runs is not None:
+        for k in range(n):
+            if k == 0 or run_of[k] != run_of[k - 1]:
+                runs.append({"kind": kinds[k], "start": [round(float(pts[k][0]), 3), round(float(pts[k][1]), 3)],
+                             "length": 0.0, "time": 0.0, "turn_in_place": 0.0, "stops": 0})
+            runs[-1]["length"] += float(lengths[k])
+        runs_base = len(runs) - int(run_of[-1]) - 1 if n else len(runs)
     j = 0
     while j < n and sim.time < max_time:
         # a stretch is driven one way (a leg backed up facing its start, as move_base's straight
         # reverse does at its straight_reverse_speed)
         back = bool(backwards[j])
         sign = -1.0 if back else 1.0
+        t_turn, stops = sim.time, spent.get("stops", 0)
         if not _turn_in_place(sim, headings[j] + (math.pi if back else 0.0), min(max_time, sim.time + 30.0), spent):
             given_up += 1
+        if runs is not None:
+            runs[runs_base + run_of[j]]["turn_in_place"] += sim.time - t_turn
+            runs[runs_base + run_of[j]]["stops"] += spent.get("stops", 0) - stops
         # the stretch: segments j..k, k the last before a stop (or the end)
         k = j
         while k < n - 1 and not stop[k]:
@@ -322,12 +339,29 @@ def follow(sim, waypoints, max_time, spent=None):
             sim.set_wheel_speeds(*wheel_speeds(sign * v, omega, dims))
             sim.step()
             spent[kinds[seg]] = spent.get(kinds[seg], 0.0) + sim.config.physics_dt
+            if runs is not None:
+                runs[runs_base + run_of[seg]]["time"] += sim.config.physics_dt
         sim.set_wheel_speeds(0.0, 0.0)
         sim.step()
         j = k + 1
     sim.set_wheel_speeds(0.0, 0.0)
     sim.step()
     return given_up
+
+
+def runs_summary(runs):
+    """Log lines: per kind of run, how many, their driving time and length, the turning in place
+    before them; for U-turns the spread of one's time; the slowest runs against cruise speed."""
+    lines = []
+    for kind in sorted({r["kind"] for r in runs}):
+        rs = [r for r in runs if r["kind"] == kind]
+        t = np.array([r["time"] for r in rs])
+        length = sum(r["length"] for r in rs)
+        lines.append(f"{kind}: {len(rs)} runs, {t.sum():.0f} s driving over {length:.1f} m (at cruise "
+                     f"{length / CRUISE:.0f} s), each {np.median(t):.1f} s median ({t.min():.1f}..{t.max():.1f}), "
+                     f"turning in place before them {sum(r['turn_in_place'] for r in rs):.0f} s at "
+                     f"{sum(r['stops'] for r in rs)} stops")
+    return lines
 
 
 def planned_run(world, seed, zones, cuttable, plan, cutter):
@@ -337,9 +371,15 @@ def planned_run(world, seed, zones, cuttable, plan, cutter):
     sim.add_step_hook(audit)
     covered = Covered(sim, cuttable)
     spent = {}
-    given_up = follow(sim, plan.waypoints, max_time=4 * 3600.0, spent=spent)
+    runs = []
+    given_up = follow(sim, plan.waypoints, max_time=4 * 3600.0, spent=spent, runs=runs)
     log("planned seed %d: time by waypoint kind: %s" % (seed, ", ".join(
         f"{k} {v:.0f} s" if k != "stops" else f"{v} stops" for k, v in sorted(spent.items()))))
+    for line in runs_summary(runs):
+        log(f"planned seed {seed}: {line}")
+    if os.environ.get("COVERAGE_BENCH_RUNS"):
+        with open(f"{os.environ['COVERAGE_BENCH_RUNS']}_{seed}.json", "w") as f:
+            json.dump(runs, f)
     area = covered.area()
     if os.environ.get("COVERAGE_BENCH_DUMP"):
         np.savez_compressed(f"{os.environ['COVERAGE_BENCH_DUMP']}_{seed}.npz", cut=sim.grass.cut, mask=covered.mask,
