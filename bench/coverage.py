@@ -36,8 +36,9 @@ the cap was reached first), blade_on_outside_cut_area (physics steps, all runs),
 boundary_crossings (base_link leaving the boundary, all runs). COVERAGE_BENCH_DUMP=<prefix>
 saves each planned run's grass raster to <prefix>_<seed>.npz. Each planned run logs where its
 time went per run of waypoints of one kind (each lane, U-turn, lap or ring, transit: count,
-seconds, metres, the turning in place before them); COVERAGE_BENCH_RUNS=<prefix> writes those
-runs to <prefix>_<seed>.json.
+seconds, metres, the turning in place before them) and the plan's floor (``time_floor``: no
+follower within these limits is faster); COVERAGE_BENCH_RUNS=<prefix> writes those runs to
+<prefix>_<seed>.json.
 
     ./rosshaun bench coverage [--seeds 0 1 2] [--random-cap-s 28800] [--world garden_default] [--jobs 3]
                               [--skip-random] [--full-stack-report out/report.json]
@@ -364,6 +365,25 @@ def runs_summary(runs):
     return lines
 
 
+def time_floor(waypoints, start):
+    """The least time any follower within the bench's limits needs for the plan (no acceleration
+    limits, exact following): each segment at cruise or at its share of the smooth turning at the
+    arc limit (0.8 x TURN_RATE), whichever is slower, plus the turns at stops at TURN_RATE.
+    Returns (floor, seconds at cruise, seconds turning in place)."""
+    pts, headings, lengths, curvature, stop, kinds, backwards = _segments(
+        [SimpleNamespace(x=start.x, y=start.y)] + list(waypoints))
+    facing = np.where(backwards, headings + math.pi, headings)
+    turns = np.array([angle_diff(b, a) for a, b in zip(facing[:-1], facing[1:])])
+    smooth = np.abs(np.where(stop, 0.0, turns))
+    spread = np.zeros(len(lengths))
+    spread[:-1] += 0.5 * smooth
+    spread[1:] += 0.5 * smooth
+    speed = np.where(backwards, REVERSE_SPEED, CRUISE)
+    driving = float(np.maximum(lengths / speed, spread / (0.8 * TURN_RATE)).sum())
+    in_place = float(np.abs(turns[stop]).sum() / TURN_RATE)
+    return driving + in_place, float((lengths / speed).sum()), in_place
+
+
 def planned_run(world, seed, zones, cuttable, plan, cutter):
     sim = Simulation(world, config=SimConfig(physics_dt=PHYSICS_DT), seed=seed)
     audit = Audit(zones, cutter)
@@ -377,6 +397,9 @@ def planned_run(world, seed, zones, cuttable, plan, cutter):
         f"{k} {v:.0f} s" if k != "stops" else f"{v} stops" for k, v in sorted(spent.items()))))
     for line in runs_summary(runs):
         log(f"planned seed {seed}: {line}")
+    floor, cruise, in_place = time_floor(plan.waypoints, world.start_pose)
+    log(f"planned seed {seed}: the plan's floor {floor:.0f} s (its path at cruise {cruise:.0f} s, the arcs' yaw limit "
+        f"{floor - cruise - in_place:.0f} s more, turning in place {in_place:.0f} s)")
     if os.environ.get("COVERAGE_BENCH_RUNS"):
         with open(f"{os.environ['COVERAGE_BENCH_RUNS']}_{seed}.json", "w") as f:
             json.dump(runs, f)
