@@ -10,6 +10,7 @@ happened; the mission answers what to do next::
     ('skip', 'b', [0])
 """
 import math
+from dataclasses import replace
 from typing import NamedTuple
 
 
@@ -22,12 +23,17 @@ class Goal(NamedTuple):
     stop: bool
 
 
-def select_goals(waypoints, min_spacing=0.4, corner=0.5):
+def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4):
     """The plan's waypoints thinned to move_base goals: every stop (a heading change over
     ``corner`` rad, a turn in place on the spot, the end, the end of a leg backed up) and every
     lane end are kept; on smooth
     stretches one point each ``min_spacing`` metres of path, enough for the global planner to
-    follow the plan's arcs instead of cutting them. Lane interiors carry no points at all."""
+    follow the plan's arcs instead of cutting them. A straight leg (a lane, a lap's edge) longer
+    than 1.5 ``line_spacing`` also gets a goal every ``line_spacing`` metres on its line (not on
+    transits or legs backed up; 0: none): move_base plans a straight way from wherever the robot
+    is to the goal, and the robot leaves a U-turn or a corner's stop goal (within
+    xy_goal_tolerance) up to 0.15 m beside the lane, so without them it drove the whole leg
+    askew to its end."""
     goals = []
     travelled = 0.0
     n = len(waypoints)
@@ -51,12 +57,32 @@ def select_goals(waypoints, min_spacing=0.4, corner=0.5):
         # a spur's end and the point it is backed out to (spur.py) are reached, never chained
         stop = stop or wp.kind == "reverse"
         lane_end = wp.kind == "lane"
+        if line_spacing > 0 and wp.kind in LINE_KINDS:
+            points = _line_points(waypoints[i - 1], wp, line_spacing)
+            if points:
+                goals.extend(Goal(p, False) for p in points)
+                travelled = math.hypot(wp.x - points[-1].x, wp.y - points[-1].y)
         if stop or lane_end or travelled >= min_spacing:
             if goals and not stop and not lane_end and _same_pose(goals[-1].waypoint, wp):
                 continue
             goals.append(Goal(wp, stop))
             travelled = 0.0
     return goals
+
+
+LINE_KINDS = ("lane", "lap", "turn")   # legs that get goals on their line (select_goals)
+
+
+def _line_points(a, b, spacing):
+    """Points every ``spacing`` from ``a`` towards ``b`` (short of ``b``), facing along the leg,
+    with ``b``'s kind: none on a leg up to 1.5 ``spacing`` long."""
+    length = math.hypot(b.x - a.x, b.y - a.y)
+    if length <= 1.5 * spacing:
+        return []
+    yaw = math.atan2(b.y - a.y, b.x - a.x)
+    n = int(math.floor(length / spacing - 0.5))
+    return [replace(b, x=a.x + (b.x - a.x) * k * spacing / length, y=a.y + (b.y - a.y) * k * spacing / length, yaw=yaw)
+            for k in range(1, n + 1)]
 
 
 def _same_pose(a, b):

@@ -43,10 +43,39 @@ def test_goals_keep_lane_ends_and_corners_and_thin_the_arcs():
         wps.append(Waypoint(5.0 + 0.135 * math.sin(phi), 0.135 - 0.135 * math.cos(phi), phi, "turn"))
     wps += [Waypoint(5.0, 0.27, math.pi, "turn"), Waypoint(0.0, 0.27, math.pi, "lane"),
             Waypoint(0.0, 0.27, math.pi / 2, "turn"), Waypoint(0.0, 3.0, math.pi / 2, "transit")]
-    goals = select_goals(wps, min_spacing=0.4)
+    goals = select_goals(wps, min_spacing=0.4, line_spacing=0.0)
     points = [(g.waypoint.x, g.waypoint.y) for g in goals]
     assert (5.0, 0.0) in points and (0.0, 0.27) in points and points[-1] == (0.0, 3.0)
     assert len(goals) <= 6                                   # the 12 arc points thinned to ~1
     stops = [(g.waypoint.x, g.waypoint.y) for g in goals if g.stop]
     assert stops == [(0.0, 0.27), (0.0, 0.27), (0.0, 3.0)]   # only where it turns on the spot, and the end
     assert not [g for g in goals if g.waypoint.kind == "lane" and (g.waypoint.x, g.waypoint.y) == (5.0, 0.0)][0].stop
+
+
+def test_straight_legs_get_chained_goals_on_their_line():
+    # a lane out and back joined by a U-turn, a spur backed out of, a transit: goals along the
+    # lanes every line_spacing (move_base plans straight from wherever the robot is: without
+    # them a robot leaving the U-turn beside the lane drove it askew to its end)
+    import math
+    wps = [Waypoint(0.0, 0.0, 0.0, "transit"), Waypoint(2.0, 0.0, 0.0, "lane")]
+    for k in range(1, 12):
+        phi = math.pi * k / 12
+        wps.append(Waypoint(2.0 + 0.14 * math.sin(phi), 0.14 - 0.14 * math.cos(phi), phi, "turn"))
+    wps += [Waypoint(2.0, 0.28, math.pi, "turn"), Waypoint(0.0, 0.28, math.pi, "lane"),
+            Waypoint(0.0, 0.28, math.pi / 2, "turn"), Waypoint(0.0, 2.28, math.pi / 2, "lane"),
+            Waypoint(0.0, 0.28, math.pi / 2, "reverse"), Waypoint(3.0, 0.28, 0.0, "transit")]
+    goals = select_goals(wps, min_spacing=0.4, line_spacing=0.4)
+    first = [(round(g.waypoint.x, 6), round(g.waypoint.y, 6)) for g in goals if g.waypoint.y == 0.0]
+    assert first == [(0.4, 0.0), (0.8, 0.0), (1.2, 0.0), (1.6, 0.0), (2.0, 0.0)]   # none within 0.2 m of the end
+    back = [g for g in goals if abs(g.waypoint.y - 0.28) < 1e-9 and 0.0 < g.waypoint.x < 2.0]
+    assert [round(g.waypoint.x, 6) for g in back] == [1.6, 1.2, 0.8, 0.4]
+    assert all(not g.stop and g.waypoint.kind == "lane" and abs(g.waypoint.yaw - math.pi) < 1e-9 for g in back)
+    # a spur (driven in, backed out): line goals on the way in only; the transit none
+    spur = [(g.waypoint.kind, round(g.waypoint.y, 6), g.stop) for g in goals if g.waypoint.x == 0.0 and g.waypoint.y > 0.28]
+    assert spur == [("lane", 0.68, False), ("lane", 1.08, False), ("lane", 1.48, False), ("lane", 1.88, False),
+                    ("lane", 2.28, True)]
+    assert not [g for g in goals if abs(g.waypoint.y - 0.28) < 1e-9 and g.waypoint.x > 0.0 and g.waypoint.kind == "transit"
+                and g.waypoint.x < 3.0]
+    # the stops are those without line goals
+    plain = select_goals(wps, min_spacing=0.4, line_spacing=0.0)
+    assert [g.waypoint for g in goals if g.stop] == [g.waypoint for g in plain if g.stop]
