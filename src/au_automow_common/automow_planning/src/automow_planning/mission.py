@@ -21,6 +21,7 @@ class Goal(NamedTuple):
 
     waypoint: object
     stop: bool
+    line: bool = False   # a point on a straight leg between two waypoints (``line_spacing``)
 
 
 def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4):
@@ -60,7 +61,7 @@ def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4):
         if line_spacing > 0 and wp.kind in LINE_KINDS:
             points = _line_points(waypoints[i - 1], wp, line_spacing)
             if points:
-                goals.extend(Goal(p, False) for p in points)
+                goals.extend(Goal(p, False, line=True) for p in points)
                 travelled = math.hypot(wp.x - points[-1].x, wp.y - points[-1].y)
         if stop or lane_end or travelled >= min_spacing:
             if goals and not stop and not lane_end and _same_pose(goals[-1].waypoint, wp):
@@ -120,6 +121,12 @@ class Mission:
             return "retry"
         self.skipped.append(self.index)
         self._advance()
+        # the rest of a straight leg's line goals go with it: the leg's end is tried next (a
+        # blocked lane would otherwise cost every point's timeouts and retries)
+        while not self.finished and getattr(self.waypoints[self.index - 1], "line", False) \
+                and getattr(self.current(), "line", False):
+            self.skipped.append(self.index)
+            self._advance()
         return "skip"
 
     def _advance(self):

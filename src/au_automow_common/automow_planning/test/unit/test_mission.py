@@ -79,3 +79,20 @@ def test_straight_legs_get_chained_goals_on_their_line():
     # the stops are those without line goals
     plain = select_goals(wps, min_spacing=0.4, line_spacing=0.0)
     assert [g.waypoint for g in goals if g.stop] == [g.waypoint for g in plain if g.stop]
+
+
+def test_a_skipped_line_goal_skips_the_rest_of_its_leg():
+    from automow_planning.mission import Goal
+    goals = [Goal("end0", True), Goal("p1", False, line=True), Goal("p2", False, line=True),
+             Goal("p3", False, line=True), Goal("end1", False), Goal("q1", False, line=True), Goal("end2", True)]
+    m = Mission(goals, retries=1)
+    assert m.report(reached=True) == "next"
+    assert m.report(reached=False) == "retry"
+    assert m.report(reached=False) == "skip"
+    assert m.current().waypoint == "end1" and m.skipped == [1, 2, 3]   # the leg's end is tried next
+    assert m.report(reached=True) == "next"
+    assert m.report(reached=False) == "retry" and m.report(reached=False) == "skip"
+    assert m.current().waypoint == "end2" and m.skipped == [1, 2, 3, 5]
+    # a skipped goal that is no line goal skips only itself
+    m = Mission([Goal("a", False), Goal("b", False, line=True), Goal("c", True)], retries=0)
+    assert m.report(reached=False) == "skip" and m.current().waypoint == "b"
