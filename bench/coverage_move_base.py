@@ -11,7 +11,8 @@ the share of the cut area the blade disc's swath covers along the true path (the
 throughout; no interlock), from shapely, not the grass raster.
 
 Figures (last line, JSON): move_base_time_s, move_base_covered_fraction, follower_time_s,
-follower_covered_fraction, goals, stop_goals, goals_failed, contacts.
+follower_covered_fraction, goals, stop_goals, goals_failed, contacts, move_base_cpu_s (this
+process's CPU time for the move_base run: navigator, costmaps and the simulation).
 
     ./rosshaun bench coverage_move_base [--lawn 4 2] [--line-goal-spacing 0.4] [--seed 1]
 """
@@ -22,6 +23,7 @@ import json
 import math
 import os
 import sys
+import time
 
 import numpy as np
 from shapely.geometry import LineString
@@ -123,14 +125,17 @@ def main():
     follower = (sim.time, covered(follower_poses, zones, cutter))
     cb.log(f"follower: {follower[0]:.1f} s, covered {follower[1]:.4f}")
 
+    cpu = time.process_time()
     t, poses, failed, contacts = move_base_run(_navigation_bench(), world, start, goals, args.chain_distance,
                                                args.seed)
+    cpu = time.process_time() - cpu
     fraction = covered(poses, zones, cutter)
     cb.log(f"move_base: {t:.1f} s, covered {fraction:.4f}, {failed} goals failed, {contacts} contacts")
     print(json.dumps({
         "move_base_time_s": round(t, 1), "move_base_covered_fraction": round(fraction, 4),
         "follower_time_s": round(follower[0], 1), "follower_covered_fraction": round(follower[1], 4),
         "goals": len(goals), "stop_goals": sum(g.stop for g in goals), "goals_failed": failed, "contacts": contacts,
+        "move_base_cpu_s": round(cpu, 1),
     }))
 
 
