@@ -31,12 +31,13 @@ path_planner:
   # was truly left uncut, if driven exactly.
   touch_up_passes: 3
   # The last two rounds then drive spurs (straight in, backed straight out: move_base's reverse
-  # leg) at 0.05 m body clearance, not the plan's 0.15, into what no pass reaches: the rings round
+  # leg) at 0.10 m body clearance, not the plan's 0.15, into what no pass reaches: the rings round
   # the trunks and the shrub, which the demo judges at 0.05 (cuttable_area). Over session 8's
   # final map spurs add 0.40 m^2 of the truly uncut ground at 0.10 (0.15: +0.15, 0.05: +0.68);
   # over session 10 run 3's final map the robot's own judged share goes 0.960 -> 0.965 at 0.10
-  # and 0.972 at 0.05. Session 7's move_base stuck beside the cherry tree was a ring at 0.05, not
-  # a straight leg. The second spur round goes over what the first one's spurs missed.
+  # and 0.972 at 0.05, but 0.05 failed in the demo (session 11 run 4: move_base found no safe
+  # command in the spurs round the apple tree and amcl lost the robot backing out of one, 300 s).
+  # The second spur round goes over what the first one's spurs missed.
   touch_up_spur_min_area: 0.02
   touch_up_spur_clearance: 0.10
   touch_up_spur_rounds: 2
