@@ -302,6 +302,33 @@ def test_featureless_lawn_degrades_to_odometry_without_inventing_obstacles():
     assert grid.occupied().sum() < 10 and grid.free().sum() > 1000
 
 
+def _hits(tilemap):
+    return sum(float(t[0].sum()) for t in tilemap._tiles.values())
+
+
+@pytest.mark.parametrize("turn_max_translation", [0.0, 0.1])
+def test_an_on_the_spot_turn_matches_against_the_map_from_before_it(turn_max_translation):
+    world = room_world()
+    params = SlamParams(particles=3, maxUrange=MAX_RANGE, maxRange=MAX_RANGE, linearUpdate=0.2,
+                        angularUpdate=0.2, turnMaxTranslation=turn_max_translation, seed=3)
+    slam = GridSlam(params, LASER)
+    increment = ANGLES[1] - ANGLES[0]
+    # a straight step, two scans of an on-the-spot turn, a straight step again
+    poses = [(2.0, 1.5, 0.0), (2.3, 1.5, 0.0), (2.3, 1.5, 0.6), (2.3, 1.5, 1.2), (2.3, 1.8, 1.2)]
+    hits_before_turn = None
+    for k, pose in enumerate(poses):
+        assert slam.add_scan(_scan(world, np.array(pose)), ANGLES[0], increment, 0.05, MAX_RANGE, np.array(pose),
+                             float(k))
+        if k == 1:
+            hits_before_turn = [_hits(p.map) for p in slam.particles]
+        if k in (2, 3) and turn_max_translation:
+            # both of the turn's scans were matched against the maps as they were before it
+            assert [_hits(m) for m in slam._turn_maps] == hits_before_turn
+            assert all(_hits(p.map) > h for p, h in zip(slam.particles, hits_before_turn))
+        else:
+            assert slam._turn_maps is None
+
+
 def test_entropy_and_map_to_odom():
     params = SlamParams(particles=4, maxUrange=MAX_RANGE)
     slam = GridSlam(params, LASER)

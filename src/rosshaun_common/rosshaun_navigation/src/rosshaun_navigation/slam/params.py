@@ -52,6 +52,7 @@ SPEC = {
     "matchMinimumHits": _p(2, "", 1, None, "scan matcher: a cell is an obstacle to match against only after this many hits, so a single stray echo or one scan mapped at a wrong pose does not attract later scans"),
     "freeMargin": _p(0.0, "m", 0.0, None, "map update: a beam that hits an obstacle marks free space only up to this far before its endpoint (never closer than half a cell, gmapping's rule and the default 0): about the range noise, so beams ending a little long do not clear the cells where other beams' endpoints on the same surface fall (a thin tree trunk seen from all round, whose hits/visits otherwise stays under occ_thresh)"),
     "occMinimumHits": _p(1, "", 1, None, "published map: a cell is occupied only after this many hits (and hits/visits above occ_thresh); 1 is gmapping's rule, 2 keeps single stray echoes and single misplaced endpoints out of the map"),
+    "turnMaxTranslation": _p(0.0, "m", 0.0, None, "while turning on the spot (a processed step that moves less than this and turns at least angularUpdate / 2), each particle matches against its map as it was before the turn began, not against the turn's own earlier scans (registered at the turn's odometry-led poses); 0 disables (gmapping's rule: always the whole map)"),
     "minimumMatchedBeams": _p(10, "", 0, None, "fewer endpoints near mapped obstacles than this: the scan is not matched, the particle follows odometry (open lawn)"),
     "seed": _p(0, "", 0, None, "random seed of the filter (reproducible runs)"),
 }
@@ -94,6 +95,7 @@ class SlamParams:
     matchMinimumHits: int = 2
     freeMargin: float = 0.0
     occMinimumHits: int = 1
+    turnMaxTranslation: float = 0.0
     minimumMatchedBeams: int = 10
     seed: int = 0
 

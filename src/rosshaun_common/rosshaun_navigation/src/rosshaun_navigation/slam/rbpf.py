@@ -91,6 +91,7 @@ class GridSlam:
         self._stamp_last = None
         self._linear = 0.0
         self._angular = 0.0
+        self._turn_maps = None       # per particle: its map before the current on-the-spot turn
 
     # --- input --------------------------------------------------------------------------------
 
@@ -114,7 +115,13 @@ class GridSlam:
         if not self.particles:
             self.particles = [Particle(odom_pose.copy(), TileMap(self.p.delta)) for _ in range(self.p.particles)]
         else:
-            self._move_and_weight(scan, relative(self._odom_last, odom_pose))
+            odometry = relative(self._odom_last, odom_pose)
+            if self._turning_on_the_spot(odometry):
+                if self._turn_maps is None:  # the turn's first scan: keep the maps as they are now
+                    self._turn_maps = [p.map.fork() for p in self.particles]
+            else:
+                self._turn_maps = None
+            self._move_and_weight(scan, odometry)
             self._resample_if_needed()
         for particle in self.particles:
             self._register(particle, scan)
@@ -125,16 +132,24 @@ class GridSlam:
         self.stats.scans_processed += 1
         return True
 
+    def _turning_on_the_spot(self, odometry):
+        """A step that turns (at least angularUpdate / 2) while moving less than
+        turnMaxTranslation; never with turnMaxTranslation 0."""
+        return (float(np.hypot(odometry[0], odometry[1])) < self.p.turnMaxTranslation
+                and abs(float(odometry[2])) >= 0.5 * self.p.angularUpdate)
+
     def _move_and_weight(self, scan, odometry):
         enough_points = scan.match_points.shape[0] >= max(self.p.minimumMatchedBeams, 1)
-        for particle in self.particles:
+        for i, particle in enumerate(self.particles):
             previous = particle.pose
             if not enough_points:
                 particle.pose = self.motion.sample(previous, odometry, self.rng)
                 self.stats.matches_rejected += 1
                 continue
             predicted = compose(previous, odometry)
-            field = self.matcher.field(particle.map, predicted, scan.match_points)
+            # in an on-the-spot turn: against the map from before the turn (turnMaxTranslation)
+            reference = particle.map if self._turn_maps is None else self._turn_maps[i]
+            field = self.matcher.field(reference, predicted, scan.match_points)
             matched, _ = self.matcher.optimize(field, predicted, scan.match_points)
             _, score, near = self.matcher.evaluate(field, matched[None], scan.match_points)
             if near[0] < self.p.minimumMatchedBeams or score[0] <= self.p.minimumScore:
@@ -161,6 +176,8 @@ class GridSlam:
             self.best_index = best
             return
         indices = low_variance_resample(w, self.rng)
+        if self._turn_maps is not None:  # each child keeps its parent's map from before the turn
+            self._turn_maps = [self._turn_maps[i] for i in indices]
         children = []
         for i in indices:
             parent = self.particles[i]
