@@ -34,14 +34,22 @@ def test_negative_retries_rejected():
         Mission([], retries=-1)
 
 
+def _lane_and_u_turn(length, radius):
+    """A transit to the origin, a lane east to ``length`` and a U-turn of 12 chords of ``radius``
+    ending at (``length``, 2 ``radius``) facing west."""
+    import math
+    wps = [Waypoint(0.0, 0.0, 0.0, "transit"), Waypoint(length, 0.0, 0.0, "lane")]
+    for k in range(1, 12):
+        phi = math.pi * k / 12
+        wps.append(Waypoint(length + radius * math.sin(phi), radius - radius * math.cos(phi), phi, "turn"))
+    return wps + [Waypoint(length, 2 * radius, math.pi, "turn")]
+
+
 def test_goals_keep_lane_ends_and_corners_and_thin_the_arcs():
     # a lane, a U-turn of 12 short chords, the next lane back, a corner of 90 degrees
     import math
-    wps = [Waypoint(0.0, 0.0, 0.0, "transit"), Waypoint(5.0, 0.0, 0.0, "lane")]
-    for k in range(1, 12):
-        phi = math.pi * k / 12
-        wps.append(Waypoint(5.0 + 0.135 * math.sin(phi), 0.135 - 0.135 * math.cos(phi), phi, "turn"))
-    wps += [Waypoint(5.0, 0.27, math.pi, "turn"), Waypoint(0.0, 0.27, math.pi, "lane"),
+    wps = _lane_and_u_turn(5.0, 0.135)
+    wps += [Waypoint(0.0, 0.27, math.pi, "lane"),
             Waypoint(0.0, 0.27, math.pi / 2, "turn"), Waypoint(0.0, 3.0, math.pi / 2, "transit")]
     goals = select_goals(wps, min_spacing=0.4, line_spacing=0.0)
     points = [(g.waypoint.x, g.waypoint.y) for g in goals]
@@ -57,11 +65,8 @@ def test_straight_legs_get_chained_goals_on_their_line():
     # lanes every line_spacing (move_base plans straight from wherever the robot is: without
     # them a robot leaving the U-turn beside the lane drove it askew to its end)
     import math
-    wps = [Waypoint(0.0, 0.0, 0.0, "transit"), Waypoint(2.0, 0.0, 0.0, "lane")]
-    for k in range(1, 12):
-        phi = math.pi * k / 12
-        wps.append(Waypoint(2.0 + 0.14 * math.sin(phi), 0.14 - 0.14 * math.cos(phi), phi, "turn"))
-    wps += [Waypoint(2.0, 0.28, math.pi, "turn"), Waypoint(0.0, 0.28, math.pi, "lane"),
+    wps = _lane_and_u_turn(2.0, 0.14)
+    wps += [Waypoint(0.0, 0.28, math.pi, "lane"),
             Waypoint(0.0, 0.28, math.pi / 2, "turn"), Waypoint(0.0, 2.28, math.pi / 2, "lane"),
             Waypoint(0.0, 0.28, math.pi / 2, "reverse"), Waypoint(3.0, 0.28, 0.0, "transit")]
     goals = select_goals(wps, min_spacing=0.4, line_spacing=0.4)
