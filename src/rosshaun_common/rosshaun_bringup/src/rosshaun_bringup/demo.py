@@ -26,7 +26,7 @@ from shapely import affinity
 
 from automow_planning.blade import disc_centre
 from automow_planning.coverage import CoverageGrid
-from automow_planning.plan import Cutter
+from automow_planning.plan import Cutter, Footprint, PlannerParams, cuttable_area
 from rosshaun_navigation.occupancy import atomic_write
 from rosshaun_navigation.slam.evaluation import align_rigid
 
@@ -66,6 +66,16 @@ class WorldFrame:
     def geometry_to_world(self, geometry):
         rotated = affinity.rotate(geometry, self.yaw, origin=(0.0, 0.0), use_radians=True)
         return affinity.translate(rotated, self.x, self.y)
+
+
+def judged_cuttable(cut_area_world, world, dimensions):
+    """The ground the demo and the end-to-end tests judge: ``cut_area_world`` minus what no blade
+    reaches round the world's real obstacles (a trunk, the shrub, and the ring the body keeps off
+    them at the planner's default body clearance, fixed here so that a larger configured
+    clearance cannot shrink what is judged)."""
+    from rosshaun_bringup.operator import obstacle_shapes
+    return cuttable_area(cut_area_world, obstacle_shapes(world), Cutter.from_dimensions(dimensions),
+                         Footprint.from_dimensions(dimensions), PlannerParams.body_clearance)
 
 
 class TrueCoverage:
