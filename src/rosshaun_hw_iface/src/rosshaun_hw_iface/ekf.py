@@ -1,12 +1,18 @@
 """Odometry fusion, ROS-free: an EKF replacing robot_pose_ekf that fuses the wheel odometry with the
 Razor IMU's gyro yaw rate (and, gated, its on-board yaw).
 
-State ``[x, y, yaw, v, w, b, c]``: the pose in the odom frame, the body twist, the gyro's z bias
-and the offset of the IMU's own yaw from the heading.
+State ``[x, y, yaw, v, w, b, c, k]``: the pose in the odom frame, the body twist, the gyro's z bias,
+the offset of the IMU's own yaw from the heading and the wheel odometry's yaw-rate scale error.
 Measurements:
 
-* wheel odometry twist ``(v, w)``. Stepper odometry is good on straights and poor in turns (the
-  tyres scrub), so the yaw-rate noise grows with the turn rate. While the steppers stand still
+* wheel odometry twist ``(v, w (1 + k))``. Stepper odometry is good on straights and poor in turns
+  (the tyres scrub). Scrub is a scale error, not white noise: the wheels over-report every turn on
+  the same ground by about the same share, so ``k`` is a slowly wandering state that the gyro
+  teaches in turns, and the yaw-rate noise on top grows with the turn rate. Modelled as white
+  noise alone, the scrub leaked into the heading: the yaw rate forgets fast between samples
+  (``angular_accel_noise``), so each odometry sample pulled it most of the way to the wheels'
+  over-count (the odom_fusion rostest's 360 deg turn came out 1.7-5.0 deg long, 0.0-1.3 with
+  ``k``). While the steppers stand still
   the robot does too: then both are measured as zero with a tight noise, which is what makes the
   gyro bias observable.
 * gyro ``z = w + b``.
@@ -28,8 +34,8 @@ from typing import Callable
 
 import numpy as np
 
-X, Y, YAW, V, W, B, C = range(7)
-N = 7
+X, Y, YAW, V, W, B, C, K = range(8)
+N = 8
 
 # name, default, meaning: the one place for odom_fusion's parameters (robot_pose_ekf names kept).
 PARAMETERS = (
@@ -50,6 +56,8 @@ PARAMETERS = (
     ("odom_v_noise_per_speed", 0.05, "odometry speed noise per m/s of speed"),
     ("odom_w_noise", 0.01, "odometry yaw rate noise on straights [rad/s]"),
     ("odom_w_noise_per_rate", 0.1, "odometry yaw rate noise per rad/s of turning (tyre scrub)"),
+    ("odom_w_scale_initial_std", 0.1, "prior std of the odometry's yaw-rate scale error (tyre scrub)"),
+    ("odom_w_scale_walk", 0.01, "random walk of the odometry's yaw-rate scale error [1 / sqrt(s)]"),
     ("standstill_noise", 0.0005, "noise of the zero twist while the steppers stand still"),
     ("gyro_noise", 0.005, "gyro yaw rate noise [rad/s]"),
     ("imu_yaw_noise", 0.03, "white noise of the IMU's own yaw [rad]"),
@@ -83,6 +91,8 @@ class EkfParams:
     odom_v_noise_per_speed: float
     odom_w_noise: float
     odom_w_noise_per_rate: float
+    odom_w_scale_initial_std: float
+    odom_w_scale_walk: float
     standstill_noise: float
     gyro_noise: float
     imu_yaw_noise: float
@@ -121,7 +131,8 @@ class OdomEkf:
     def __init__(self, params: EkfParams):
         self.params = params
         self.state = np.zeros(N)
-        self.cov = np.diag([1e-6, 1e-6, 1e-6, 0.01, 0.01, params.gyro_bias_initial_std ** 2, 1e-6])
+        self.cov = np.diag([1e-6, 1e-6, 1e-6, 0.01, 0.01, params.gyro_bias_initial_std ** 2, 1e-6,
+                            params.odom_w_scale_initial_std ** 2])
         self._imu_yaw_misses = 0
         self.time = None
         self._imu_yaw_offset = None
@@ -173,6 +184,7 @@ class OdomEkf:
             Q[i, j] = Q[j, i] = q * dt ** 2 / 2.0
         Q[B, B] = p.gyro_bias_walk ** 2 * dt
         Q[C, C] = p.imu_yaw_drift ** 2 * dt
+        Q[K, K] = p.odom_w_scale_walk ** 2 * dt
         self.cov = F @ self.cov @ F.T + Q
 
     def _update(self, kind: str, z, H, R, innovation=None, gated=True) -> bool:
@@ -193,8 +205,9 @@ class OdomEkf:
         return True
 
     def update_odometry(self, v: float, w: float, t: float) -> bool:
-        """Wheel odometry twist [m/s], [rad/s]. Never gated: it is the reference that the others are
-        checked against (a gate here could lock the filter out of its own wheels)."""
+        """Wheel odometry twist [m/s], [rad/s], its yaw rate ``(1 + k) w``. Never gated: it is the
+        reference that the others are checked against (a gate here could lock the filter out of its
+        own wheels)."""
         self.predict(t)
         p = self.params
         if v == 0.0 and w == 0.0:
@@ -202,10 +215,13 @@ class OdomEkf:
         else:
             sv = p.odom_v_noise + p.odom_v_noise_per_speed * abs(v)
             sw = p.odom_w_noise + p.odom_w_noise_per_rate * abs(w)
+        s = self.state
         H = np.zeros((2, N))
         H[0, V] = 1.0
-        H[1, W] = 1.0
-        return self._update("odometry", [v, w], H, np.diag([sv ** 2, sw ** 2]), gated=False)
+        H[1, W] = 1.0 + s[K]
+        H[1, K] = s[W]
+        innovation = [v - s[V], w - (1.0 + s[K]) * s[W]]
+        return self._update("odometry", None, H, np.diag([sv ** 2, sw ** 2]), innovation=innovation, gated=False)
 
     def update_gyro(self, rate: float, t: float) -> bool:
         """Gyro yaw rate in base_link's z [rad/s]."""

@@ -33,20 +33,26 @@ def test_gyro_bias_is_learnt_while_standing_still():
 
 
 def test_in_turns_the_heading_follows_the_gyro_rather_than_the_scrubbing_wheels():
+    """10 s standing (the gyro bias, zero, is learnt), then 10 s turning at 0.95 rad/s (spun up in
+    0.3 s) while the wheels claim 5.3 % more. Gyro at 50 Hz, odometry at 16.7 Hz between the gyro's
+    samples, as the Mega's step counts arrive."""
     f = ekf(imu_orientation_used=False)
-    t = 0.0
-    for _ in range(10 * 50):  # 10 s standing: the gyro bias (zero) is learnt
-        t += 0.02
-        f.update_gyro(0.0, t)
-        f.update_odometry(0.0, 0.0, t)
-    for _ in range(10 * 50):  # 10 s: wheels claim 1.0 rad/s, the body turns 0.95 rad/s
-        t += 0.02
-        f.update_gyro(0.95, t)
-        if round(t / 0.02) % 2 == 0:
-            f.update_odometry(0.0, 1.0, t)
-    true_yaw = math.atan2(math.sin(9.5), math.cos(9.5))
-    err = abs(math.atan2(math.sin(f.yaw - true_yaw), math.cos(f.yaw - true_yaw)))
-    assert err < math.radians(3.0)  # the wheels alone would be 0.5 rad off
+
+    def rate(t):
+        return 0.0 if t < 10.0 else 0.95 * min(1.0, (t - 10.0) / 0.3)
+
+    samples = sorted([(i * 0.02, "gyro") for i in range(1, 1001)] + [(0.01 + i * 0.06, "odom") for i in range(333)])
+    for t, kind in samples:
+        if kind == "gyro":
+            f.update_gyro(rate(t), t)
+        else:
+            f.update_odometry(0.0, rate(t) / 0.95, t)
+    true_yaw = 0.95 * 0.15 + 0.95 * (20.0 - 10.3)
+    err = abs(math.remainder(f.yaw - true_yaw, 2 * math.pi))
+    # the wheels alone: 29 deg off; with the scrub as white noise only, 13.5 deg (it leaked into the bias)
+    assert err < math.radians(1.0)
+    assert f.state[7] == pytest.approx(1.0 / 0.95 - 1.0, abs=0.005)  # the scrub is learnt as a scale ...
+    assert abs(f.state[5]) < 0.001  # ... not as gyro bias
 
 
 def test_an_imu_yaw_jump_is_rejected_and_the_offset_reanchored():
