@@ -41,6 +41,10 @@ path_planner:
   touch_up_spur_min_area: 0.02
   touch_up_spur_clearance: 0.10
   touch_up_spur_rounds: 2
+  # [m] stops reached along a straight leg (spur and lane ends, lap corners) are sent this much
+  # further along it, so move_base (done within xy_goal_tolerance 0.1) stops at them, not 0.1 m
+  # short: small_lawn left a 0.1-0.15 m strip uncut at its east end, reached only by spurs.
+  stop_goal_lead: 0.08
 cutter_control:
   # [m^2]; 0.04 (0.2 m std) switched the blade off for 16 % of the demo's mow in the open lawn,
   # where amcl's cloud is wide (its true error was 0.23-0.31 m RMSE throughout). The cut area lies

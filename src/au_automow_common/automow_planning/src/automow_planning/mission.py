@@ -24,7 +24,7 @@ class Goal(NamedTuple):
     line: bool = False   # a point on a straight leg between two waypoints (``line_spacing``)
 
 
-def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4):
+def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4, stop_lead=0.0, lead_ok=None):
     """The plan's waypoints thinned to move_base goals: every stop (a heading change over
     ``corner`` rad, a turn in place on the spot, the end, the end of a leg backed up) and every
     lane end are kept; on smooth
@@ -34,7 +34,14 @@ def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4):
     transits or legs backed up; 0: none): move_base plans a straight way from wherever the robot
     is to the goal, and the robot leaves a U-turn or a corner's stop goal (within
     xy_goal_tolerance) up to 0.15 m beside the lane, so without them it drove the whole leg
-    askew to its end."""
+    askew to its end.
+
+    A stop reached driving forward along a straight leg (a lane's or a spur's end, a lap's
+    corner) is sent ``stop_lead`` metres further along that leg (at most half the leg): move_base
+    declares a goal reached as soon as the robot is within xy_goal_tolerance of it, so a goal at
+    the end itself left the robot up to the tolerance short of it, and the strip beyond uncut (a
+    spur's end by the lawn's edge, a corner). ``lead_ok(previous waypoint, led waypoint)`` may
+    refuse a lead (the body would come too near an obstacle); then the stop itself is sent."""
     goals = []
     travelled = 0.0
     n = len(waypoints)
@@ -43,16 +50,16 @@ def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4):
             travelled += math.hypot(wp.x - waypoints[i - 1].x, wp.y - waypoints[i - 1].y)
         if i == 0:
             continue  # the robot starts near the first point; it is the way-in of the first stretch
+        prev = waypoints[i - 1]
+        in_len = math.hypot(wp.x - prev.x, wp.y - prev.y)
+        h_in = math.atan2(wp.y - prev.y, wp.x - prev.x)
         stop = i == n - 1
         if not stop:
             nxt = waypoints[i + 1]
             out_len = math.hypot(nxt.x - wp.x, nxt.y - wp.y)
-            prev = waypoints[i - 1]
-            in_len = math.hypot(wp.x - prev.x, wp.y - prev.y)
             if out_len < 1e-6 or in_len < 1e-6:
                 stop = True   # the robot turns on the spot here
             else:
-                h_in = math.atan2(wp.y - prev.y, wp.x - prev.x)
                 h_out = math.atan2(nxt.y - wp.y, nxt.x - wp.x)
                 stop = abs(math.atan2(math.sin(h_out - h_in), math.cos(h_out - h_in))) > corner
         # a spur's end and the point it is backed out to (spur.py) are reached, never chained
@@ -66,7 +73,13 @@ def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4):
         if stop or lane_end or travelled >= min_spacing:
             if goals and not stop and not lane_end and _same_pose(goals[-1].waypoint, wp):
                 continue
-            goals.append(Goal(wp, stop))
+            goal = wp
+            if stop and stop_lead > 0.0 and wp.kind in LINE_KINDS and in_len > 1e-6:
+                lead = min(stop_lead, 0.5 * in_len)
+                led = replace(wp, x=wp.x + lead * math.cos(h_in), y=wp.y + lead * math.sin(h_in))
+                if lead_ok is None or lead_ok(prev, led):
+                    goal = led
+            goals.append(Goal(goal, stop))
             travelled = 0.0
     return goals
 

@@ -101,3 +101,41 @@ def test_a_skipped_line_goal_skips_the_rest_of_its_leg():
     # a skipped goal that is no line goal skips only itself
     m = Mission([Goal("a", False), Goal("b", False, line=True), Goal("c", True)], retries=0)
     assert m.report(reached=False) == "skip" and m.current().waypoint == "b"
+
+
+def test_stops_reached_along_a_straight_leg_are_led_past_by_stop_lead():
+    # a lane east ending at a turn on the spot, a spur north backed out of, a short leg, the end:
+    # move_base is done within xy_goal_tolerance, so each stop reached driving forward along its
+    # leg is sent stop_lead further along it (at most half the leg)
+    import math
+    wps = [Waypoint(0.0, 0.0, 0.0, "transit"), Waypoint(2.0, 0.0, 0.0, "lane"),
+           Waypoint(2.0, 0.0, math.pi / 2, "turn"), Waypoint(2.0, 1.5, math.pi / 2, "lane"),
+           Waypoint(2.0, 0.5, math.pi / 2, "reverse"), Waypoint(2.1, 0.5, 0.0, "lap")]
+    plain = select_goals(wps, line_spacing=0.0)
+    led = select_goals(wps, line_spacing=0.0, stop_lead=0.08)
+    assert len(led) == len(plain)
+    moved = [(g.waypoint.kind, round(g.waypoint.x, 6), round(g.waypoint.y, 6), g.stop)
+             for g, p in zip(led, plain) if g.waypoint != p.waypoint]
+    assert moved == [("lane", 2.08, 0.0, True),     # the lane's end, eastwards
+                     ("lane", 2.0, 1.58, True),     # the spur's end, northwards
+                     ("lap", 2.15, 0.5, True)]      # the last, a 0.1 m leg: half of it
+    # the turn on the spot and the point backed out to stay where they are; so do the yaws
+    assert [g.waypoint.yaw for g in led] == [g.waypoint.yaw for g in plain]
+    kept = [g.waypoint for g in led if g.waypoint.kind in ("turn", "reverse")]
+    assert kept == [wps[2], wps[4]]
+
+
+def test_a_lead_the_check_refuses_sends_the_stop_itself():
+    import math
+    wps = [Waypoint(0.0, 0.0, 0.0, "transit"), Waypoint(2.0, 0.0, 0.0, "lane"),
+           Waypoint(2.0, 0.0, math.pi / 2, "turn"), Waypoint(2.0, 1.5, math.pi / 2, "lane")]
+    seen = []
+
+    def refuse_northwards(previous, led):
+        seen.append((previous, led))
+        return led.y <= previous.y
+
+    goals = select_goals(wps, line_spacing=0.0, stop_lead=0.08, lead_ok=refuse_northwards)
+    ends = [(round(g.waypoint.x, 6), round(g.waypoint.y, 6)) for g in goals if g.waypoint.kind == "lane"]
+    assert ends == [(2.08, 0.0), (2.0, 1.5)]
+    assert seen[0][0] == wps[0] and seen[1][0] == wps[2]   # checked from the leg's start
