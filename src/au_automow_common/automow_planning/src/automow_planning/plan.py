@@ -1853,7 +1853,71 @@ def waypoints_along(path, kinds, cutter: Cutter, fixed_yaw=None):
     headings by index): corners split into a stop to turn in place, crowded points dropped.
     Returns (waypoints, the disc path point of each)."""
     path, kinds, fixed_yaw = _split_corners(list(path), list(kinds), CORNER_SPLIT, fixed_yaw or {})
-    return _without_crowding(_to_waypoints(path, kinds, cutter, fixed_yaw), path)
+    return _bend_anchors(*_without_crowding(_to_waypoints(path, kinds, cutter, fixed_yaw), path), cutter)
+
+
+BEND_ANCHOR = 0.05       # [m] a straight leg's point this far from a smooth bend at its end
+BEND_MIN_TURN = 0.017    # [rad] (1 degree) smaller turns are no bend
+
+
+def _angle_diff(a, b):
+    return math.atan2(math.sin(a - b), math.cos(a - b))
+
+
+def _bend_anchors(waypoints, disc_path, cutter: Cutter, anchor=BEND_ANCHOR):
+    """(waypoints, disc path) with a point ``anchor`` short of each smooth bend (a turn between
+    ``BEND_MIN_TURN`` and a stop's ``CORNER_SPLIT``) of a lap or ring on each of its straight
+    legs (driven facing along it): where a lap's edge meets its rounded corner. A follower that
+    spreads a vertex's turn over the segments either side (a path's curvature from its
+    polyline, as the coverage bench's does) otherwise steers along the whole edge, a few
+    millimetres off it: along the flower bed's ring in garden_default the disc's rim came
+    beyond the cut area's edge and the blade went off (rows of edge cells uncut). A leg that
+    ends in a smooth bend onto a corner's hop (kind turn: the hop swings the disc out of the
+    cut area) keeps its points as they were: with the edge straight to its end the blade was
+    still on when the swing began (bench: 3 steps outside), and with only its other end
+    anchored the hop's bend alone pulled the whole edge outward."""
+    n = len(waypoints)
+    if n < 3:
+        return waypoints, disc_path
+
+    def heading(a, b):
+        return math.atan2(b.y - a.y, b.x - a.x)
+
+    def length(a, b):
+        return math.hypot(b.x - a.x, b.y - a.y)
+
+    def bend(k):
+        """(the turn at waypoint k if it is a smooth one, else 0; whether both sides are lap)."""
+        if k <= 0 or k >= n - 1:
+            return 0.0, True
+        a, b, c = waypoints[k - 1], waypoints[k], waypoints[k + 1]
+        if length(a, b) < 1e-4 or length(b, c) < 1e-4:
+            return 0.0, True
+        turn = abs(_angle_diff(heading(b, c), heading(a, b)))
+        return (turn if BEND_MIN_TURN < turn <= CORNER_SPLIT else 0.0), b.kind == c.kind == "lap"
+
+    def point_on(a, h, d, kind):
+        x, y = a.x + d * math.cos(h), a.y + d * math.sin(h)
+        c, s = math.cos(h), math.sin(h)
+        return Waypoint(x, y, h, kind), (x + c * cutter.x - s * cutter.y, y + s * cutter.x + c * cutter.y)
+
+    out_w, out_d = [waypoints[0]], [disc_path[0]]
+    for i in range(1, n):
+        a, b = waypoints[i - 1], waypoints[i]
+        leg = length(a, b)
+        if leg > 3.0 * anchor and b.kind == "lap":
+            h = heading(a, b)
+            if abs(_angle_diff(a.yaw, h)) < 0.02 and abs(_angle_diff(b.yaw, h)) < 0.02:
+                ends = [bend(i - 1), bend(i)]
+                hop = any(turn > 0.0 and not laps for turn, laps in ends)
+                for d, (turn, _) in zip((anchor, leg - anchor), ends):
+                    if turn > 0.0 and not hop:
+                        wp, disc = point_on(a, h, d, b.kind)
+                        out_w.append(wp)
+                        out_d.append(disc)
+        out_w.append(b)
+        out_d.append(disc_path[i])
+    return out_w, out_d
 
 
 def plan_shortfall(plan: Plan) -> str:

@@ -589,3 +589,41 @@ def test_a_strip_beside_a_bed_gets_lanes_of_its_own_along_it():
     missed = target.difference(swaths(plan.disc_path, CUTTER))
     assert missed.area < 0.01 * target.area
     assert missed.buffer(-0.035).is_empty
+
+
+def _lap_leg_with_bend(after_kind):
+    """A lap's straight 2 m edge heading east, then a 20 degree bend onto a segment of
+    ``after_kind`` (base_link waypoints, their disc points)."""
+    from automow_planning.plan import Waypoint
+    bend = math.radians(20.0)
+    pts = [(0.0, 0.0, 0.0, "lap"), (2.0, 0.0, 0.0, "lap"),
+           (2.0 + 0.3 * math.cos(bend), 0.3 * math.sin(bend), bend, after_kind)]
+    wps = [Waypoint(x, y, yaw, kind) for x, y, yaw, kind in pts]
+    discs = [(w.x + CUTTER.x * math.cos(w.yaw), w.y + CUTTER.x * math.sin(w.yaw)) for w in wps]
+    return wps, discs
+
+
+def test_a_lap_edge_is_anchored_straight_next_to_a_smooth_bend():
+    # A follower that spreads a vertex's turn over both segments would steer along the whole
+    # edge; a point just short of the bend keeps the edge straight to it.
+    from automow_planning.plan import BEND_ANCHOR, _bend_anchors
+    wps, discs = _lap_leg_with_bend("lap")
+    out, out_discs = _bend_anchors(wps, discs, CUTTER)
+    assert len(out) == 4 and len(out_discs) == 4
+    anchor = out[1]
+    assert anchor.kind == "lap" and anchor.yaw == pytest.approx(0.0)
+    assert (anchor.x, anchor.y) == pytest.approx((2.0 - BEND_ANCHOR, 0.0))
+    assert out_discs[1] == pytest.approx((2.0 - BEND_ANCHOR + CUTTER.x, 0.0))
+    assert out[0] == wps[0] and out[2:] == wps[1:] and out_discs[2:] == discs[1:]
+
+
+def test_no_anchor_where_a_lap_edge_bends_onto_a_corner_hop_or_turns_in_place():
+    # The hop into a corner swings the disc out of the cut area: the edge keeps its points, as
+    # does an edge ending in a stop (the robot turns in place there; no curvature to spread).
+    from automow_planning.plan import Waypoint, _bend_anchors
+    wps, discs = _lap_leg_with_bend("turn")
+    assert _bend_anchors(wps, discs, CUTTER) == (wps, discs)
+    sharp = CORNER_SPLIT + 0.1
+    wps = wps[:2] + [Waypoint(2.0 + 0.3 * math.cos(sharp), 0.3 * math.sin(sharp), sharp, "lap")]
+    discs = discs[:2] + [(wps[2].x + CUTTER.x * math.cos(sharp), wps[2].y + CUTTER.x * math.sin(sharp))]
+    assert _bend_anchors(wps, discs, CUTTER) == (wps, discs)
