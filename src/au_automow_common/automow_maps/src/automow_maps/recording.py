@@ -15,7 +15,9 @@ A corner pressed while SLAM is still mapping is where the robot stood in the map
 then; SLAM keeps correcting the map after that (a loop closure, the best particle changing), and
 the saved map is the corrected one. So each corner also remembers where it lay relative to the
 newest pose of SLAM's trajectory (``Anchor``: that pose's stamp and the corner in its frame), and
-``reanchor`` puts it back beside the same pose of the final, corrected trajectory before saving::
+``reanchor`` puts it back beside the same pose of the final, corrected trajectory before saving
+(and, given a ``refine`` function and the scan SLAM took at that pose, beside where that scan
+fits the saved map best: ``automow_maps.relocalize``)::
 
     >>> rec = Recorder()
     >>> _ = rec.add_corner(2.0, 1.0, anchor_to((1.0, 1.0, 0.0), 2.0, 1.0, stamp=10.0))
@@ -27,7 +29,7 @@ newest pose of SLAM's trajectory (``Anchor``: that pose's stamp and the corner i
 import bisect
 import math
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 from .geometry import ZoneError, clean_polygon, polygons_of, shrink
 from .zones import Perimeter
@@ -43,14 +45,16 @@ class Anchor:
     stamp: float
     x: float
     y: float
+    points: object = field(default=None, compare=False, repr=False)  # that pose's scan endpoints (N, 2), base frame
 
 
-def anchor_to(pose, x, y, stamp) -> Anchor:
-    """The corner (x, y) in the frame of trajectory ``pose`` (x, y, yaw), stamped ``stamp``."""
+def anchor_to(pose, x, y, stamp, points=None) -> Anchor:
+    """The corner (x, y) in the frame of trajectory ``pose`` (x, y, yaw), stamped ``stamp``, with
+    the endpoints of the scan taken at that pose (base frame) if known."""
     px, py, yaw = pose
     c, s = math.cos(yaw), math.sin(yaw)
     dx, dy = x - px, y - py
-    return Anchor(float(stamp), c * dx + s * dy, -s * dx + c * dy)
+    return Anchor(float(stamp), c * dx + s * dy, -s * dx + c * dy, points)
 
 
 def place(anchor: Anchor, pose) -> Tuple[float, float]:
@@ -93,10 +97,12 @@ class Recorder:
         self.current.anchors.append(anchor)
         return True
 
-    def reanchor(self, trajectory: Dict[float, Tuple[float, float, float]], tolerance: float = 1e-3) -> List[float]:
+    def reanchor(self, trajectory: Dict[float, Tuple[float, float, float]], tolerance: float = 1e-3,
+                 refine: Optional[Callable] = None) -> List[float]:
         """Move every anchored corner beside its pose in ``trajectory`` (stamp -> (x, y, yaw), the
         final corrected one); corners without an anchor, or whose pose is not in it (within
-        ``tolerance`` s), stay. Returns how far each moved corner moved [m]."""
+        ``tolerance`` s), stay. With ``refine(pose, points) -> pose``, an anchor's pose is first
+        refined with its scan's endpoints. Returns how far each moved corner moved [m]."""
         stamps = sorted(trajectory)
         moved = []
         for poly in self.polygons:
@@ -107,7 +113,10 @@ class Recorder:
                 near = min((stamps[j] for j in (k - 1, k) if 0 <= j < len(stamps)), key=lambda t: abs(t - anchor.stamp))
                 if abs(near - anchor.stamp) > tolerance:
                     continue
-                x, y = place(anchor, trajectory[near])
+                pose = trajectory[near]
+                if refine is not None and anchor.points is not None:
+                    pose = refine(pose, anchor.points)
+                x, y = place(anchor, pose)
                 moved.append(math.hypot(x - poly.corners[i][0], y - poly.corners[i][1]))
                 poly.corners[i] = (float(x), float(y))
         return moved
