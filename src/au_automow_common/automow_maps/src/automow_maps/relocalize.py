@@ -43,10 +43,11 @@ class RefineParams:
 
 @dataclass(frozen=True)
 class Refinement:
-    score_before: float
-    score_after: float
+    score_before: float     # mean endpoint score at the pose given
+    score_after: float      # ... at the best match
     points: int
-    accepted: bool
+    accepted: bool          # the pose returned is the match
+    shift: float = 0.0      # [m] from the pose given to the best match (accepted or not)
 
 
 class PoseRefiner:
@@ -102,7 +103,8 @@ class PoseRefiner:
                 best = ((float(candidates[i, 0]), float(candidates[i, 1]), _wrap(candidates[i, 2])), float(score[i]))
         (matched, after) = best
         accepted = after >= p.min_score and after >= before + p.min_gain
-        return (matched if accepted else pose), Refinement(before, after, len(points), accepted)
+        shift = math.hypot(matched[0] - pose[0], matched[1] - pose[1])
+        return (matched if accepted else pose), Refinement(before, after, len(points), accepted, shift)
 
 
 def scan_endpoints(ranges, angle_min, angle_increment, range_min, range_max, laser_pose) -> np.ndarray:

@@ -46,6 +46,7 @@ def test_a_corner_scan_finds_where_the_map_puts_the_robot():
     start = (truth[0] - 0.15, truth[1] + 0.1, truth[2] - math.radians(1.5))   # SLAM's pose, off
     pose, how = refiner.refine(start, points)
     assert how.accepted and how.score_after > how.score_before + 0.3
+    assert how.shift == pytest.approx(math.hypot(pose[0] - start[0], pose[1] - start[1]))
     assert math.hypot(pose[0] - truth[0], pose[1] - truth[1]) < 0.03
     assert abs(math.remainder(pose[2] - truth[2], 2 * math.pi)) < math.radians(0.6)
 
