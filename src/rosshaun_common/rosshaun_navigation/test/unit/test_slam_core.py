@@ -329,6 +329,85 @@ def test_an_on_the_spot_turn_matches_against_the_map_from_before_it(turn_max_tra
             assert slam._turn_maps is None
 
 
+def _straight_run(params, poses, world):
+    slam = GridSlam(params, LASER)
+    for k, pose in enumerate(poses):
+        assert slam.add_scan(_scan(world, np.array(pose)), ANGLES[0], ANGLES[1] - ANGLES[0], 0.05, MAX_RANGE,
+                             np.array(pose), float(k))
+    return slam
+
+
+def _trajectory_nodes(slam):
+    nodes, node = [], slam.best.node
+    while node is not None:
+        nodes.append(node)
+        node = node.parent
+    return nodes[::-1]
+
+
+def _room_run_with_a_misplaced_scan(**refine):
+    world = room_world()
+    params = SlamParams(particles=1, maxUrange=MAX_RANGE, maxRange=MAX_RANGE, linearUpdate=0.2, angularUpdate=0.2,
+                        srr=0.0, srt=0.0, str=0.0, stt=0.0, seed=1, **refine)
+    truth = np.array([(1.0 + 0.3 * k, 2.0, 0.05 * k) for k in range(8)])
+    slam = _straight_run(params, truth, world)
+    nodes = _trajectory_nodes(slam)
+    assert len(nodes) == len(truth) == len(slam._scan_inputs)
+    assert np.abs(np.array([n.pose for n in nodes]) - truth).max() < 0.02
+    offset = np.array([0.06, -0.05, 0.02])  # as if the filter had placed scan 4 off
+    nodes[4].pose = nodes[4].pose + offset
+    return slam, truth, np.array([n.pose for n in nodes]), offset
+
+
+def test_refinement_matches_a_misplaced_scan_against_all_the_others():
+    # one round with a prior too wide to matter: the other scans' map alone places scan 4
+    slam, truth, filtered, _ = _room_run_with_a_misplaced_scan(refineIterations=1, refineSigmaXY=1.0,
+                                                                refineSigmaYaw=1.0)
+    refined = np.array(slam.refined_poses())
+    assert np.hypot(*(refined[4, :2] - truth[4, :2])) < 0.03  # about half a cell: the grid's own bias
+    assert abs(refined[4, 2] - truth[4, 2]) < 0.008
+    others = np.arange(len(truth)) != 4
+    assert np.abs(refined[others, :2] - truth[others, :2]).max() < 0.04
+    assert np.array_equal(np.array(slam.refined_poses(iterations=0)), filtered)
+
+
+def test_refinement_is_the_product_of_the_match_and_a_prior_at_the_filter_pose():
+    slam, truth, filtered, _ = _room_run_with_a_misplaced_scan(refineIterations=2)  # 0.05 m, 0.01 rad
+    refined = np.array(slam.refined_poses())
+    error_before, error_after = np.abs(filtered[4] - truth[4]), np.abs(refined[4] - truth[4])
+    assert np.all(error_after < 0.9 * error_before)  # pulled towards the others in x, y and yaw
+    wide = _room_run_with_a_misplaced_scan(refineIterations=1, refineSigmaXY=1.0, refineSigmaYaw=1.0)[0]
+    assert error_after[2] > abs(wide.refined_poses()[4][2] - truth[4, 2]) + 0.005  # the prior holds the yaw back
+    others = np.arange(len(truth)) != 4
+    assert np.abs(refined[others] - filtered[others]).max() < 0.025  # the consistent scans stay about put
+
+
+def test_refinement_keeps_the_filter_pose_along_a_fence():
+    # a long fence only: a scan fixes the distance to it, not the position along it
+    fence = np.array([(-20.0, 0.0, 20.0, 0.0)])
+    params = SlamParams(particles=1, maxUrange=4.0, maxRange=MAX_RANGE, linearUpdate=0.2, angularUpdate=0.2,
+                        srr=0.0, srt=0.0, str=0.0, stt=0.0, refineIterations=3, seed=1)
+    slam = _straight_run(params, [(0.3 * k, 1.5, 0.0) for k in range(6)], fence)
+    nodes = _trajectory_nodes(slam)
+    nodes[3].pose = nodes[3].pose + np.array([0.08, 0.05, 0.0])  # off along and across the fence
+    anchor = nodes[3].pose.copy()
+    refined = np.array(slam.refined_poses())
+    assert abs(refined[3, 0] - anchor[0]) < 0.01  # along: where the filter put it
+    assert abs(refined[3, 1] - 1.5) < abs(anchor[1] - 1.5) - 0.015  # across: towards the fence the others saw
+    grid = slam.published_map()
+    assert grid.occupied().sum() > 0 and not np.array_equal(grid.data, slam.best_map().data)
+
+
+def test_published_map_is_the_best_particles_without_refinement():
+    world = room_world()
+    params = SlamParams(particles=2, maxUrange=MAX_RANGE, linearUpdate=0.2, angularUpdate=0.2, seed=1)
+    slam = _straight_run(params, [(1.0, 2.0, 0.0), (1.3, 2.0, 0.0)], world)
+    assert np.array_equal(slam.published_map().data, slam.best_map().data)
+    assert slam._scan_inputs == []  # nothing kept for a refinement that never runs
+    with pytest.raises(RuntimeError, match="refineIterations"):
+        slam.refined_poses()
+
+
 def test_entropy_and_map_to_odom():
     params = SlamParams(particles=4, maxUrange=MAX_RANGE)
     slam = GridSlam(params, LASER)

@@ -53,6 +53,9 @@ SPEC = {
     "freeMargin": _p(0.0, "m", 0.0, None, "map update: a beam that hits an obstacle marks free space only up to this far before its endpoint (never closer than half a cell, gmapping's rule and the default 0): about the range noise, so beams ending a little long do not clear the cells where other beams' endpoints on the same surface fall (a thin tree trunk seen from all round, whose hits/visits otherwise stays under occ_thresh)"),
     "occMinimumHits": _p(1, "", 1, None, "published map: a cell is occupied only after this many hits (and hits/visits above occ_thresh); 1 is gmapping's rule, 2 keeps single stray echoes and single misplaced endpoints out of the map"),
     "turnMaxTranslation": _p(0.0, "m", 0.0, None, "while turning on the spot (a processed step that moves less than this and turns at least angularUpdate / 2), each particle matches against its map as it was before the turn began, not against the turn's own earlier scans (registered at the turn's odometry-led poses); 0 disables (gmapping's rule: always the whole map)"),
+    "refineIterations": _p(0, "", 0, 20, "published map: rounds of refining the best particle's trajectory before drawing the map from it; each round matches every processed scan against the map of all the others at their current poses and takes the product of that match (the scan's information tempered by ogain) with a Gaussian round the filter's own pose (refineSigmaXY, refineSigmaYaw), so the consensus of all scans, not just the earlier ones each was matched to, places every scan; 0 = the best particle's own map (gmapping's)"),
+    "refineSigmaXY": _p(0.05, "m", 1e-4, None, "map refinement: standard deviation of the prior round each filter pose in x and y (how far the refinement may move a scan)"),
+    "refineSigmaYaw": _p(0.01, "rad", 1e-5, None, "map refinement: standard deviation of that prior in yaw"),
     "minimumMatchedBeams": _p(10, "", 0, None, "fewer endpoints near mapped obstacles than this: the scan is not matched, the particle follows odometry (open lawn)"),
     "seed": _p(0, "", 0, None, "random seed of the filter (reproducible runs)"),
 }
@@ -96,6 +99,9 @@ class SlamParams:
     freeMargin: float = 0.0
     occMinimumHits: int = 1
     turnMaxTranslation: float = 0.0
+    refineIterations: int = 0
+    refineSigmaXY: float = 0.05
+    refineSigmaYaw: float = 0.01
     minimumMatchedBeams: int = 10
     seed: int = 0
 

@@ -13,16 +13,22 @@ For each processed scan, every particle
 then the filter resamples only when N_eff = 1 / sum(w^2) falls below resampleThreshold * N
 (low-variance resampling; children share their parent's map tiles and trajectory) and every
 particle adds the scan to its map.
+
+The published map is the best particle's own (gmapping's) or, with ``refineIterations`` > 0,
+drawn from its trajectory after refining it: each scan was matched only against the scans before
+it, so a scan placed a little off when its room was new stays there in the particle's map; the
+refinement matches every scan against the map of all the others (leave-one-out), fused with a
+Gaussian prior round the filter's pose, for a few rounds, and draws the map at those poses.
 """
 from dataclasses import dataclass
 
 import numpy as np
 
 from .geometry import compose, inverse, relative, transform_points, wrap
-from .matcher import Matcher, MotionModel, cholesky3
+from .matcher import LikelihoodField, Matcher, MotionModel, cholesky3
 from .params import SlamParams
 from .scan import prepare_scan
-from .tilemap import TileMap
+from .tilemap import TileMap, Window
 
 
 class TrajectoryNode:
@@ -92,6 +98,9 @@ class GridSlam:
         self._linear = 0.0
         self._angular = 0.0
         self._turn_maps = None       # per particle: its map before the current on-the-spot turn
+        # the processed scans' raw inputs, kept only for the map refinement (refineIterations):
+        # (ranges, angle_min, angle_increment, range_min, range_max), one per processed scan
+        self._scan_inputs = []
 
     # --- input --------------------------------------------------------------------------------
 
@@ -126,6 +135,9 @@ class GridSlam:
         for particle in self.particles:
             self._register(particle, scan)
             particle.node = TrajectoryNode(particle.pose.copy(), stamp, particle.node)
+        if self.p.refineIterations > 0:
+            self._scan_inputs.append((np.array(ranges, dtype=float), float(angle_min), float(angle_increment),
+                                      float(range_min), float(range_max)))
         self._odom_last = odom_pose
         self._stamp_last = stamp
         self._linear = self._angular = 0.0
@@ -189,26 +201,7 @@ class GridSlam:
     def _register(self, particle, scan):
         """Add the scan to the particle's map at its pose: visits along every beam, hits at the
         endpoints."""
-
-        res = self.p.delta
-        hits = transform_points(particle.pose, scan.hit_points)
-        free = transform_points(particle.pose, scan.free_points)
-        everything = np.concatenate([hits, free, particle.pose[None, :2]])
-        window = particle.map.window_around(everything[:, 0], everything[:, 1], res)
-        cols = window.shape[1]
-
-        def cell_ids(xy):
-            c = np.floor(xy[:, 0] / res).astype(np.int64) - window.col0
-            r = np.floor(xy[:, 1] / res).astype(np.int64) - window.row0
-            return r * cols + c
-
-        free_ids = cell_ids(free)
-        if free_ids.size:
-            # consecutive samples of one beam in one cell count as one visit
-            keep = np.ones(free_ids.size, dtype=bool)
-            keep[1:] = free_ids[1:] != free_ids[:-1]
-            free_ids = free_ids[keep]
-        particle.map.add(window, cell_ids(hits), free_ids)
+        _add_scan_to(particle.map, particle.pose, scan)
 
     # --- output -------------------------------------------------------------------------------
 
@@ -231,9 +224,86 @@ class GridSlam:
         return compose(self.best.pose, inverse(self._odom_last))
 
     def best_map(self, frame_id="map"):
+        """The best particle's own map (gmapping's published map)."""
         if not self.particles:
             return None
         return self.best.map.to_occupancy(self.p.occ_thresh, frame_id, self.p.occMinimumHits)
+
+    def published_map(self, frame_id="map"):
+        """The map to publish: the best particle's own, or with refineIterations > 0 the map drawn
+        from its refined trajectory (see ``refined_poses``)."""
+        return self.map_job(frame_id)()
+
+    def map_job(self, frame_id="map"):
+        """A callable returning ``published_map``'s map from the filter's state now: with
+        refineIterations > 0 the refinement (the costly part) runs when it is called, on a snapshot,
+        so a node can run it outside its lock while scans go on being processed."""
+        if self.p.refineIterations <= 0 or not self.particles:
+            grid = self.best_map(frame_id)
+            return lambda: grid
+        filtered, inputs = self._refinement_snapshot()
+
+        def job():
+            scans = self._prepared_scans(inputs)
+            poses = self._refine(scans, filtered, self.p.refineIterations)
+            return _render(scans, poses, self.p.delta).to_occupancy(self.p.occ_thresh, frame_id,
+                                                                    self.p.occMinimumHits)
+        return job
+
+    def refined_poses(self, iterations=None):
+        """The best particle's poses of every processed scan (oldest first) after ``iterations``
+        (default refineIterations) rounds of refinement: in each round every scan is matched
+        against the map of all the other scans at their current poses (hill climbing from its
+        current pose), and its new pose is the product of that match's Gaussian (the scan's
+        Gauss-Newton information tempered by ogain) with N(filter pose, diag(refineSigmaXY^2,
+        refineSigmaXY^2, refineSigmaYaw^2)); the prior stays at the filter's pose, so the rounds
+        cannot carry the map away from it. A scan with too little structure in view keeps its
+        current pose. None before the first scan; needs refineIterations > 0 while scanning (the
+        raw scans are kept only then)."""
+        if not self.particles:
+            return None
+        filtered, inputs = self._refinement_snapshot()
+        iterations = self.p.refineIterations if iterations is None else int(iterations)
+        return self._refine(self._prepared_scans(inputs), filtered, iterations)
+
+    def _refinement_snapshot(self):
+        filtered = [pose for _, pose in self.trajectory()]
+        if len(self._scan_inputs) != len(filtered):
+            raise RuntimeError("the map refinement needs the processed scans: set refineIterations > 0 before scanning")
+        return filtered, list(self._scan_inputs)
+
+    def _prepared_scans(self, inputs):
+        out = []
+        for ranges, angle_min, increment, range_min, range_max in inputs:
+            usable, max_range = self.p.usable_range(range_max)
+            out.append(prepare_scan(ranges, angle_min, increment, range_min, range_max, self.laser_pose, usable,
+                                    max_range, self.p.delta, self.p.lskip, self.p.freeMargin))
+        return out
+
+    def _refine(self, scans, filtered, iterations):
+        prior = np.diag([self.p.refineSigmaXY ** 2, self.p.refineSigmaXY ** 2, self.p.refineSigmaYaw ** 2])
+        margin = (self.p.kernelSize + 1.5) * self.p.delta
+        enough = max(self.p.minimumMatchedBeams, 1)
+        poses = [np.array(pose, dtype=float) for pose in filtered]
+        for _ in range(iterations):
+            everything = _render(scans, poses, self.p.delta)
+            new = []
+            for scan, pose, anchor in zip(scans, poses, filtered):
+                if scan.match_points.shape[0] < enough:
+                    new.append(pose)
+                    continue
+                window = _without(everything, pose, scan, margin)
+                field = LikelihoodField(window, self.p.delta, self.p.matchThreshold, self.p.kernelSize,
+                                        self.p.matchMinimumHits)
+                matched, _ = self.matcher.optimize(field, pose, scan.match_points)
+                _, _, near = self.matcher.evaluate(field, matched[None], scan.match_points)
+                if near[0] < enough:
+                    new.append(pose)
+                    continue
+                mean, _, _ = self.matcher.fused_proposal(field, matched, scan.match_points, anchor, prior)
+                new.append(mean)
+            poses = new
+        return poses
 
     def trajectory(self):
         """[(stamp, pose)] of the best particle for every processed scan, oldest first."""
@@ -264,3 +334,57 @@ class GridSlam:
                 total += 1
         shared = sum(c for c in refs.values() if c > 1)
         return shared / total if total else 0.0
+
+
+def _cell_ids(window, pose, scan, res):
+    """Flat indices into ``window`` of the scan's hits and of the cells its beams visit (consecutive
+    samples of one beam in one cell count once), with the scan at ``pose``."""
+    cols = window.shape[1]
+
+    def ids(xy):
+        c = np.floor(xy[:, 0] / res).astype(np.int64) - window.col0
+        r = np.floor(xy[:, 1] / res).astype(np.int64) - window.row0
+        return r * cols + c
+
+    free_ids = ids(transform_points(pose, scan.free_points))
+    if free_ids.size:
+        keep = np.ones(free_ids.size, dtype=bool)
+        keep[1:] = free_ids[1:] != free_ids[:-1]
+        free_ids = free_ids[keep]
+    return ids(transform_points(pose, scan.hit_points)), free_ids
+
+
+def _scan_window(tilemap, pose, scan, margin):
+    """The window of ``tilemap`` round everything the scan at ``pose`` touches, plus ``margin``."""
+    hits = transform_points(pose, scan.hit_points)
+    free = transform_points(pose, scan.free_points)
+    everything = np.concatenate([hits, free, np.asarray(pose, dtype=float)[None, :2]])
+    return tilemap.window_around(everything[:, 0], everything[:, 1], margin)
+
+
+def _add_scan_to(tilemap, pose, scan):
+    """Count the scan at ``pose`` into ``tilemap``: visits along every beam, hits at the endpoints."""
+    res = tilemap.resolution
+    window = _scan_window(tilemap, pose, scan, res)
+    hit_ids, free_ids = _cell_ids(window, pose, scan, res)
+    tilemap.add(window, hit_ids, free_ids)
+
+
+def _render(scans, poses, res):
+    """A fresh map of ``scans`` at ``poses``."""
+    tilemap = TileMap(res)
+    for scan, pose in zip(scans, poses):
+        _add_scan_to(tilemap, pose, scan)
+    return tilemap
+
+
+def _without(tilemap, pose, scan, margin):
+    """The window of ``tilemap`` round the scan at ``pose`` with that scan's own counts taken out
+    (the map of all the other scans, when ``tilemap`` holds them all)."""
+    res = tilemap.resolution
+    window = _scan_window(tilemap, pose, scan, margin)
+    hit_ids, free_ids = _cell_ids(window, pose, scan, res)
+    rows, cols = window.shape
+    hits = np.bincount(hit_ids, minlength=rows * cols).reshape(rows, cols)
+    visits = np.bincount(free_ids, minlength=rows * cols).reshape(rows, cols) + hits
+    return Window(window.row0, window.col0, window.hits - hits, window.visits - visits)
