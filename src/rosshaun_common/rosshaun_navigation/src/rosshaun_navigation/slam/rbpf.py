@@ -244,10 +244,9 @@ class GridSlam:
         filtered, inputs = self._refinement_snapshot()
 
         def job():
-            scans = self._prepared_scans(inputs)
-            poses = self._refine(scans, filtered, self.p.refineIterations)
-            return _render(scans, poses, self.p.delta).to_occupancy(self.p.occ_thresh, frame_id,
-                                                                    self.p.occMinimumHits)
+            poses = self._refine(inputs, filtered, self.p.refineIterations)
+            return _render(self._prepared_scans(inputs), poses, self.p.delta).to_occupancy(
+                self.p.occ_thresh, frame_id, self.p.occMinimumHits)
         return job
 
     def refined_poses(self, iterations=None):
@@ -264,7 +263,7 @@ class GridSlam:
             return None
         filtered, inputs = self._refinement_snapshot()
         iterations = self.p.refineIterations if iterations is None else int(iterations)
-        return self._refine(self._prepared_scans(inputs), filtered, iterations)
+        return self._refine(inputs, filtered, iterations)
 
     def _refinement_snapshot(self):
         filtered = [pose for _, pose in self.trajectory()]
@@ -273,22 +272,22 @@ class GridSlam:
         return filtered, list(self._scan_inputs)
 
     def _prepared_scans(self, inputs):
-        out = []
+        """The kept scans prepared again, one at a time (a prepared scan's free-space samples take
+        about 0.5 MB, so they are not kept)."""
         for ranges, angle_min, increment, range_min, range_max in inputs:
             usable, max_range = self.p.usable_range(range_max)
-            out.append(prepare_scan(ranges, angle_min, increment, range_min, range_max, self.laser_pose, usable,
-                                    max_range, self.p.delta, self.p.lskip, self.p.freeMargin))
-        return out
+            yield prepare_scan(ranges, angle_min, increment, range_min, range_max, self.laser_pose, usable,
+                               max_range, self.p.delta, self.p.lskip, self.p.freeMargin)
 
-    def _refine(self, scans, filtered, iterations):
+    def _refine(self, inputs, filtered, iterations):
         prior = np.diag([self.p.refineSigmaXY ** 2, self.p.refineSigmaXY ** 2, self.p.refineSigmaYaw ** 2])
         margin = (self.p.kernelSize + 1.5) * self.p.delta
         enough = max(self.p.minimumMatchedBeams, 1)
         poses = [np.array(pose, dtype=float) for pose in filtered]
         for _ in range(iterations):
-            everything = _render(scans, poses, self.p.delta)
+            everything = _render(self._prepared_scans(inputs), poses, self.p.delta)
             new = []
-            for scan, pose, anchor in zip(scans, poses, filtered):
+            for scan, pose, anchor in zip(self._prepared_scans(inputs), poses, filtered):
                 if scan.match_points.shape[0] < enough:
                     new.append(pose)
                     continue
