@@ -322,3 +322,23 @@ def test_reverse_parameters_are_validated_by_name():
         MoveBaseParams.from_params(lambda n, d: -1.0 if n == "straight_reverse_max_distance" else d)
     with pytest.raises(ParameterError, match="straight_reverse_speed"):
         MoveBaseParams.from_params(lambda n, d: 0.0 if n == "straight_reverse_speed" else d)
+
+
+def test_a_robot_whose_estimate_strayed_deep_into_a_keepout_area_drives_out_to_its_goal():
+    world = World(_open())                                   # 6 x 4 m
+    # y < 1.0 m kept out (outside the lawn); the mask reaches 2 m beyond the map, as field_publisher's
+    mask = OccupancyMap(np.zeros((160, 200), np.int8), 0.05, (-2.0, -2.0, 0.0))
+    mask.data[:60, :] = 100
+    for costmap in (world.global_costmap, world.local_costmap):
+        costmap.set_keepout(mask)
+        costmap.update()
+    world.pose[:] = (2.0, 0.4, 0.0)                          # 0.6 m deep in it, facing along its edge
+    world.nav.set_goal(0.0, (4.0, 2.5, 0.0))
+    depths = []
+    result = world.run(120, on_step=lambda w: depths.append(w.global_costmap.depth_at(w.pose[0], w.pose[1])[()]))
+    assert result.status == GoalStatus.SUCCEEDED, result.text
+    assert not any("running" in line for line in world.log), world.log   # no recovery was needed
+    # it climbed out and never went back in
+    assert max(depths) <= 0.65 and np.all(np.diff(depths) <= 0.05 + 1e-9)
+    out = next(i for i, d in enumerate(depths) if d == 0.0)
+    assert max(depths[out:]) == 0.0

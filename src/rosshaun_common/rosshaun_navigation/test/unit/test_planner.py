@@ -158,3 +158,45 @@ def test_plan_goes_round_a_keepout_area_and_out_of_it():
     # a start whose estimate strayed 0.1 m into the keepout still gets a plan out of it
     out = GlobalPlanner(PlannerParams()).make_plan(cm, (1.05, 1.5), (0.5, 1.5, 0.0))
     assert out.poses[-1, 0] == pytest.approx(0.5)
+
+
+def _lawn_with_keepout_south(escape_distance=1.0):
+    """A 4 x 4 m map whose strip y < 1.5 m is kept out, with a 0.6 m wide no-go bed (x 2.0-2.6,
+    y 1.5-3.5) kept out too: it joins the southern strip."""
+    cm = Costmap(CostmapParams(escape_distance=escape_distance), Footprint.circle(0.15),
+                 OccupancyMap(np.zeros((40, 40), np.int8), RES, (0.0, 0.0, 0.0)))
+    mask = OccupancyMap(np.zeros((40, 40), np.int8), RES, (0.0, 0.0, 0.0))
+    mask.data[:15, :] = 100
+    mask.data[15:35, 20:26] = 100
+    cm.set_keepout(mask)
+    cm.update()
+    return cm
+
+
+def test_a_start_deep_in_a_keepout_area_leaves_it_by_the_shortest_way():
+    cm = _lawn_with_keepout_south()
+    start = (1.0, 0.85)                                 # 0.6 m into the kept-out strip
+    assert cm.escape_depth(*start) == pytest.approx(0.7)   # its cell to the nearest open cell
+    plan = GlobalPlanner(PlannerParams()).make_plan(cm, start, (1.0, 3.0, 0.0))
+    assert plan.poses[-1, :2] == pytest.approx((1.0, 3.0))
+    # straight north out of it: never deeper in than the start, never sideways along the strip
+    depths = cm.depth_at(plan.poses[:, 0], plan.poses[:, 1])
+    assert np.all(np.diff(depths) <= 0.5 * RES + 1e-9)
+    assert np.abs(plan.poses[:, 0] - 1.0).max() < 0.1
+
+
+def test_a_start_in_a_keepout_area_does_not_cut_across_a_no_go_bed():
+    cm = _lawn_with_keepout_south()
+    # 0.6 m deep below the bed's west edge; the goal is east of the bed, which is 0.6 m wide:
+    # the way out is north to y 1.5, then round the bed's north end
+    plan = GlobalPlanner(PlannerParams()).make_plan(cm, (1.9, 0.85), (2.9, 2.0, 0.0))
+    on_bed = (plan.poses[:, 0] > 2.05) & (plan.poses[:, 0] < 2.55) & (plan.poses[:, 1] > 1.55) & (plan.poses[:, 1] < 3.45)
+    assert not on_bed.any()
+    assert plan.poses[:, 1].max() > 3.5
+
+
+def test_a_start_deeper_than_escape_distance_gets_no_plan():
+    cm = _lawn_with_keepout_south(escape_distance=0.5)
+    assert cm.escape_depth(1.0, 0.85) == 0.0
+    with pytest.raises(PlanningError, match="cannot be reached"):
+        GlobalPlanner(PlannerParams()).make_plan(cm, (1.0, 0.85), (1.0, 3.0, 0.0))

@@ -12,8 +12,11 @@ moves. Obstacles clear when a ray or an SRF02 cone passes through free space aga
 A keepout mask (Nav2's keepout filter, here from field_publisher's ``field/keepout``) closes its
 cells to the robot's centre: they cost at least INSCRIBED whatever the other layers say, unknown
 included, and are never cleared. They are no obstacle: the footprint may overlap them, so the
-robot passes along a no-go area's edge, and the global planner lets a robot whose estimate strayed
-in leave (the start's inscribed radius is open to it, as after a bumper contact).
+robot passes along a no-go area's edge. A robot whose centre stands in closed cells (its estimate
+strayed into a keepout area, or a bumper contact marked the cells round it) may leave them: the
+planners let it cross closed cells that lie no deeper in the closed region than it stands
+(``closed_depth``, up to ``escape_distance``), so it takes the shortest way out and cannot cut
+across a no-go area on the way.
 """
 import math
 from dataclasses import dataclass
@@ -178,6 +181,7 @@ class Costmap:
         self.marked_at = np.full(shape, np.inf)  # when a sensor last marked the cell (inf: never decays)
         self.keepout = self._sample_keepout()
         self.costs = self.static.copy()
+        self._closed_depth = None
 
     def set_static_map(self, grid: OccupancyMap):
         """(Re)load the static layer; a global costmap takes the map's geometry (layers reset)."""
@@ -443,7 +447,53 @@ class Costmap:
         closed = self.keepout & ((costs < INSCRIBED) | (costs == NO_INFORMATION))
         costs[closed] = INSCRIBED
         self.costs = costs
+        self._closed_depth = None
         return self.costs
+
+    def closed_depth(self) -> np.ndarray:
+        """Per cell, how deep (m) it lies in the region closed to the robot's centre: 0 where the
+        centre may go (cost below INSCRIBED, or unknown), the distance to the nearest such cell
+        in INSCRIBED cells, inf in lethal ones (no way leads through an obstacle)."""
+        if self._closed_depth is None:
+            closed = (self.costs >= INSCRIBED) & (self.costs != NO_INFORMATION)
+            if closed.all():
+                depth = np.full(closed.shape, np.inf)
+            else:
+                depth = ndimage.distance_transform_edt(closed, sampling=self.resolution)
+            depth[self.costs == LETHAL] = np.inf
+            self._closed_depth = depth
+        return self._closed_depth
+
+    def depth_at(self, xs, ys):
+        """``closed_depth`` at world points; 0 off the costmap (read as unknown there)."""
+        col, row = self.world_to_cell(xs, ys)
+        inside = self.in_bounds(col, row)
+        out = np.zeros(np.shape(col))
+        out[inside] = self.closed_depth()[row[inside], col[inside]]
+        return out
+
+    def escape_depth(self, x, y) -> float:
+        """How deep in closed cells the point (x, y) stands if the robot may leave them from
+        there (0 < depth <= escape_distance); 0 otherwise (free, lethal, or too deep)."""
+        cost = int(self.cost_at(x, y)[()])
+        if cost < INSCRIBED or cost >= LETHAL:
+            return 0.0          # (without the distance transform: the robot is almost always out)
+        depth = float(self.depth_at(x, y)[()])
+        return depth if 0.0 < depth <= self.params.escape_distance else 0.0
+
+    def blocked_on_the_way_out(self, xs, ys, escape_depth: float) -> np.ndarray:
+        """Which points of paths (the last axis runs along each path, from the robot) its centre
+        may not pass: closed cells, except, when it stands ``escape_depth`` > 0 deep in them, those
+        on its way out: each no deeper than the shallowest before it (half a cell of slack), so a
+        path only climbs out, and once out it may not enter closed cells again."""
+        costs = self.cost_at(xs, ys)
+        blocked = (costs >= INSCRIBED) & (costs != NO_INFORMATION)
+        if escape_depth > 0.0:
+            depth = np.where(blocked, self.depth_at(xs, ys), 0.0)
+            start = np.full(depth.shape[:-1] + (1,), escape_depth)
+            shallowest = np.minimum.accumulate(np.concatenate([start, depth], axis=-1), axis=-1)[..., :-1]
+            blocked &= depth > shallowest + 0.5 * self.resolution
+        return blocked
 
     def static_only(self) -> "Costmap":
         """A copy holding only the static layer (what no obstacle clearing can change)."""

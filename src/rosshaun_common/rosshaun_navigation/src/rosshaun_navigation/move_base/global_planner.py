@@ -4,7 +4,8 @@ A step into a cell costs its length (1 or sqrt 2 cells) times ``neutral_cost + c
 cost``, so plans keep away from obstacles where there is room. Cells from INSCRIBED up are
 untraversable (the robot's centre there means a collision); NO_INFORMATION cells are passable
 when ``allow_unknown``. A goal in an obstacle or out of reach is replaced by the nearest
-reachable cell within the tolerance (navfn's ``default_tolerance`` or GetPlan's ``tolerance``).
+reachable cell within the tolerance (navfn's ``default_tolerance`` or GetPlan's ``tolerance``). A
+start in closed cells is left by the shortest way (``Costmap.escape_depth``).
 
 The grid path is then pulled straight wherever the straight line is no costlier than the part
 of the path it replaces, so an open lawn gives one straight segment, not an 8-connected
@@ -45,21 +46,27 @@ class GlobalPlanner:
         self.params = params
 
     def _passable(self, costmap: Costmap, start_cell):
+        """Cells the robot's centre may pass, and the closed cells it may leave through (a mask, or
+        None): a start in closed cells (an estimate that strayed into a keepout area, a bumper
+        contact's marks) leaves them by the way out, each step no deeper in than the one before."""
         costs = costmap.costs
         passable = costs < INSCRIBED
         if self.params.allow_unknown:
             passable |= costs == NO_INFORMATION
-        # Let the robot leave an inflated zone it is standing in (after a bumper contact, say):
+        sc, sr = start_cell
+        x, y = costmap.cell_to_world(sc, sr)
+        depth = costmap.escape_depth(x, y)
+        if depth > 0.0:
+            reach = int(math.ceil((depth + costmap.footprint.inscribed_radius) / costmap.resolution))
+            near = _disc(costmap, start_cell, reach)
+            escape = near & ~passable & (costmap.closed_depth() <= depth + 0.5 * costmap.resolution) \
+                & (costs != NO_INFORMATION)
+            return passable, escape
+        # Let the robot leave an inflated zone it is standing in too deep for that (or lethal):
         # cells within the inscribed radius of the start that are not lethal.
         r = int(math.ceil(costmap.footprint.inscribed_radius / costmap.resolution))
-        sc, sr = start_cell
-        r0, r1 = max(sr - r, 0), min(sr + r + 1, costmap.height)
-        c0, c1 = max(sc - r, 0), min(sc + r + 1, costmap.width)
-        rows, cols = np.mgrid[r0:r1, c0:c1]
-        near = (rows - sr) ** 2 + (cols - sc) ** 2 <= r * r
-        window = passable[r0:r1, c0:c1]
-        window |= near & (costs[r0:r1, c0:c1] != LETHAL)
-        return passable
+        passable |= _disc(costmap, start_cell, r) & (costs != LETHAL)
+        return passable, None
 
     def _step_costs(self, costmap: Costmap):
         costs = costmap.costs.astype(float)
@@ -81,18 +88,24 @@ class GlobalPlanner:
         if costmap.costs[sr, sc] == LETHAL:
             raise PlanningError(f"the robot ({start[0]:.2f}, {start[1]:.2f}) is in a lethal obstacle cell")
 
-        passable = self._passable(costmap, (sc, sr))
+        passable, escape = self._passable(costmap, (sc, sr))
+        if escape is not None:
+            depth = costmap.closed_depth()
+            climb = 0.5 * costmap.resolution
         step = self._step_costs(costmap)
         idx = np.arange(h * w).reshape(h, w)
         src, dst, weight = [], [], []
         for dr, dc in _NEIGHBOURS:
-            a = passable[max(-dr, 0):h - max(dr, 0), max(-dc, 0):w - max(dc, 0)]
-            b = passable[max(dr, 0):h + min(dr, 0) or None, max(dc, 0):w + min(dc, 0) or None]
-            ok = a & b
-            src.append(idx[max(-dr, 0):h - max(dr, 0), max(-dc, 0):w - max(dc, 0)][ok])
-            dst.append(idx[max(dr, 0):h + min(dr, 0) or None, max(dc, 0):w + min(dc, 0) or None][ok])
+            here = (slice(max(-dr, 0), h - max(dr, 0)), slice(max(-dc, 0), w - max(dc, 0)))
+            there = (slice(max(dr, 0), h + min(dr, 0) or None), slice(max(dc, 0), w + min(dc, 0) or None))
+            ok = passable[here] & passable[there]
+            if escape is not None:
+                # out of closed cells only: into one from another no shallower, never from open ones
+                ok |= escape[here] & (passable[there] | (escape[there] & (depth[there] <= depth[here] + climb)))
+            src.append(idx[here][ok])
+            dst.append(idx[there][ok])
             length = math.sqrt(2.0) if dr and dc else 1.0
-            weight.append(length * step[max(dr, 0):h + min(dr, 0) or None, max(dc, 0):w + min(dc, 0) or None][ok])
+            weight.append(length * step[there][ok])
         graph = csr_matrix((np.concatenate(weight), (np.concatenate(src), np.concatenate(dst))), shape=(h * w, h * w))
         dist, pred = dijkstra(graph, directed=True, indices=sr * w + sc, return_predecessors=True)
         dist = dist.reshape(h, w)
@@ -136,6 +149,13 @@ class GlobalPlanner:
         # Nearest to the goal first, then the cheaper to reach.
         order = np.lexsort((dist[rows, cols][ok], np.round(d[ok], 6)))
         return int(cols[ok][order[0]]), int(rows[ok][order[0]])
+
+
+def _disc(costmap, cell, radius):
+    """Cells within ``radius`` cells of ``cell`` (a mask over the whole costmap)."""
+    col, row = cell
+    rows, cols = np.ogrid[0:costmap.height, 0:costmap.width]
+    return (rows - row) ** 2 + (cols - col) ** 2 <= radius * radius
 
 
 def _box_overlaps(costmap, goal, reach):

@@ -20,7 +20,7 @@ from typing import Optional
 
 import numpy as np
 
-from .costmap import INSCRIBED, NO_INFORMATION, Costmap
+from .costmap import NO_INFORMATION, Costmap
 from .params import LocalPlannerParams
 
 
@@ -140,7 +140,8 @@ class DwaPlanner:
         trajectories = self._simulate(pose, vs, ws)
         collides = costmap.footprint_collides(trajectories.reshape(-1, 3)).reshape(trajectories.shape[:2]).any(axis=1)
         centre_costs = costmap.cost_at(trajectories[..., 0], trajectories[..., 1])
-        unsafe = (centre_costs >= INSCRIBED) & (centre_costs != NO_INFORMATION)
+        # From closed cells (an estimate strayed into a keepout area) only no deeper in.
+        unsafe = costmap.blocked_on_the_way_out(trajectories[..., 0], trajectories[..., 1], costmap.escape_depth(x, y))
         # Turning on the spot is left to the explicit turns above: a window that only allows
         # standing or turning here means the way along the plan is blocked.
         moving = np.abs(vs) > 1e-6

@@ -27,7 +27,7 @@ from typing import List, Optional
 
 import numpy as np
 
-from .costmap import INSCRIBED, NO_INFORMATION, Costmap, Footprint
+from .costmap import NO_INFORMATION, Costmap, Footprint
 from .global_planner import GlobalPlanner, PlanningError
 from .local_planner import DwaPlanner, StraightReverse, straight_reverse_distance, wrap
 from .params import MoveBaseParams
@@ -311,10 +311,11 @@ class Navigator:
         if not len(plan):
             return False
         nearest = int(np.argmin(np.hypot(plan[:, 0] - global_pose[0], plan[:, 1] - global_pose[1])))
-        costs = self.global_costmap.cost_at(plan[nearest:, 0], plan[nearest:, 1])
-        blocked = costs >= INSCRIBED
-        if self.planner.params.allow_unknown:
-            blocked &= costs != NO_INFORMATION
+        costmap = self.global_costmap
+        xs, ys = plan[nearest:, 0], plan[nearest:, 1]
+        blocked = costmap.blocked_on_the_way_out(xs, ys, costmap.escape_depth(global_pose[0], global_pose[1]))
+        if not self.planner.params.allow_unknown:
+            blocked |= costmap.cost_at(xs, ys) == NO_INFORMATION
         return not blocked.any()
 
     def _static_map_blocks(self, global_pose) -> bool:

@@ -125,6 +125,7 @@ class CostmapParams:
     publish_frequency: float = 1.0            # Hz; rate the costmap is published for rviz
     keepout_topic: str = ""                   # nav_msgs/OccupancyGrid mask (latched; Nav2's keepout filter): where it holds keepout_threshold or more the robot's centre may not go; "" = no mask
     keepout_threshold: int = 50               # mask value (0..100) from which a cell is kept out; unknown (-1) cells are not
+    escape_distance: float = 1.0              # m; a robot whose centre stands at most this deep in cells closed to it (kept out, or inflated within the inscribed radius) may leave them by the shortest way: the planners let it cross closed cells no deeper than it stands (0: only the inscribed radius round the start)
 
     @classmethod
     def from_params(cls, get, prefix="~costmap/"):
@@ -137,7 +138,7 @@ class CostmapParams:
             "range_obstacle_range": _NONNEG, "range_clear_range": _NONNEG, "range_confirm_window": _NONNEG,
             "range_explained_window": _NONNEG,
             "range_confirmations": (lambda v: v >= 1, "must be >= 1"),
-            "update_frequency": _POS, "publish_frequency": _NONNEG,
+            "update_frequency": _POS, "publish_frequency": _NONNEG, "escape_distance": _NONNEG,
             "keepout_threshold": (lambda v: 1 <= v <= 100, "must be in 1..100"),
         })
 
