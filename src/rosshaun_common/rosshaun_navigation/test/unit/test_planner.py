@@ -64,6 +64,36 @@ def test_plan_cost_equals_reference_dijkstra_on_random_grids(seed):
     assert (cm.cost_at(plan.poses[:, 0], plan.poses[:, 1]) < INSCRIBED).all()
 
 
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_short_plans_on_a_large_grid_cost_what_the_whole_grid_search_gives(seed):
+    # 12 x 10 m at 0.1 m: short goals are searched in a window round start and goal first
+    rng = np.random.default_rng(seed)
+    occupancy = np.where(rng.random((100, 120)) < 0.2, 100, 0).astype(np.int8)
+    occupancy[44:57, 25:36] = 0                          # clear ground either side of ...
+    occupancy[50, 10:110] = 100                          # ... a long wall with one gap, far east
+    occupancy[50, 100] = 0
+    cm = _costmap(occupancy, inflation_radius=0.25)
+    costs = cm.costs.astype(float)
+    pairs = [((30, 45), (30, 55))]                       # across the wall: round by the gap, 7 m off
+    free_rows, free_cols = np.nonzero(costs[10:40, 20:100] < INSCRIBED)
+    while len(pairs) < 5:
+        k = rng.integers(len(free_rows))
+        sr, sc = free_rows[k] + 10, free_cols[k] + 20
+        gr, gc = sr + rng.integers(-8, 9), sc + rng.integers(-8, 9)
+        if costs[gr, gc] < INSCRIBED:
+            pairs.append(((sc, sr), (gc, gr)))
+    params = PlannerParams(default_tolerance=0.0)
+    planner = GlobalPlanner(params)
+    for (sc, sr), (gc, gr) in pairs:
+        expected = _reference_dijkstra(costs, (sr, sc), (gr, gc), params.neutral_cost, params.cost_factor)
+        start, goal = cm.cell_to_world(sc, sr), cm.cell_to_world(gc, gr)
+        if math.isinf(expected):
+            with pytest.raises(PlanningError):
+                planner.make_plan(cm, start, (goal[0], goal[1], 0.0))
+            continue
+        assert planner.make_plan(cm, start, (goal[0], goal[1], 0.0)).cost == pytest.approx(expected)
+
+
 def test_open_grid_gives_the_straight_line():
     cm = _costmap(np.zeros((40, 60), np.int8))
     plan = GlobalPlanner(PlannerParams()).make_plan(cm, (0.52, 0.73), (5.31, 3.05, 0.4))

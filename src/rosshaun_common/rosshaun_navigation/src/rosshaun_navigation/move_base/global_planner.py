@@ -89,39 +89,26 @@ class GlobalPlanner:
             raise PlanningError(f"the robot ({start[0]:.2f}, {start[1]:.2f}) is in a lethal obstacle cell")
 
         passable, escape = self._passable(costmap, (sc, sr))
-        if escape is not None:
-            depth = costmap.closed_depth()
-            climb = 0.5 * costmap.resolution
-        step = self._step_costs(costmap)
-        idx = np.arange(h * w).reshape(h, w)
-        src, dst, weight = [], [], []
-        for dr, dc in _NEIGHBOURS:
-            here = (slice(max(-dr, 0), h - max(dr, 0)), slice(max(-dc, 0), w - max(dc, 0)))
-            there = (slice(max(dr, 0), h + min(dr, 0) or None), slice(max(dc, 0), w + min(dc, 0) or None))
-            ok = passable[here] & passable[there]
-            if escape is not None:
-                # out of closed cells only: into one from another no shallower, never from open ones
-                ok |= escape[here] & (passable[there] | (escape[there] & (depth[there] <= depth[here] + climb)))
-            src.append(idx[here][ok])
-            dst.append(idx[there][ok])
-            length = math.sqrt(2.0) if dr and dc else 1.0
-            weight.append(length * step[there][ok])
-        graph = csr_matrix((np.concatenate(weight), (np.concatenate(src), np.concatenate(dst))), shape=(h * w, h * w))
-        dist, pred = dijkstra(graph, directed=True, indices=sr * w + sc, return_predecessors=True)
-        dist = dist.reshape(h, w)
-
-        goal_cell = self._reachable_goal(costmap, dist, goal, tolerance)
+        layers = (passable, escape, costmap.closed_depth() if escape is not None else None, self._step_costs(costmap))
+        goal_cell = None
+        window = _search_window(costmap, (sc, sr), goal)
+        if window is not None and costmap.in_bounds(gc, gr):
+            # Most goals are a few metres off: search a window round start and goal first. Its
+            # plan is the whole costmap's when it costs less than any path that leaves the window
+            # can (one that reaches at least `margin` cells out and back at neutral_cost a cell).
+            dist, trace = _dijkstra(layers, (sc, sr), window.bounds, costmap.resolution)
+            if dist[gr, gc] <= 2.0 * window.margin * self.params.neutral_cost:
+                goal_cell = (gc, gr)
+        if goal_cell is None:
+            dist, trace = _dijkstra(layers, (sc, sr), (0, h, 0, w), costmap.resolution)
+            goal_cell = self._reachable_goal(costmap, dist, goal, tolerance)
         if goal_cell is None:
             blocked = costmap.in_bounds(gc, gr) and costmap.costs[gr, gc] >= INSCRIBED \
                 and costmap.costs[gr, gc] != NO_INFORMATION
             why = "is in an obstacle" if blocked else "cannot be reached"
             raise PlanningError(f"the goal ({goal[0]:.2f}, {goal[1]:.2f}) {why} and no free reachable cell is "
                                 f"within the tolerance of {tolerance:.2f} m")
-        cells = [goal_cell[1] * w + goal_cell[0]]
-        while cells[-1] != sr * w + sc:
-            cells.append(pred[cells[-1]])
-        cells = np.array(cells[::-1])
-        rows, cols = np.divmod(cells, w)
+        rows, cols = trace(goal_cell)
         xs, ys = costmap.cell_to_world(cols, rows)
         xs[0], ys[0] = start[0], start[1]
         end_x, end_y = costmap.cell_to_world(goal_cell[0], goal_cell[1])
@@ -149,6 +136,62 @@ class GlobalPlanner:
         # Nearest to the goal first, then the cheaper to reach.
         order = np.lexsort((dist[rows, cols][ok], np.round(d[ok], 6)))
         return int(cols[ok][order[0]]), int(rows[ok][order[0]])
+
+
+@dataclass(frozen=True)
+class _Window:
+    bounds: Tuple[int, int, int, int]   # rows r0:r1, columns c0:c1
+    margin: int                         # cells between the start's and goal's box and the window's edge
+
+
+def _search_window(costmap, start_cell, goal) -> Optional[_Window]:
+    """A window round start and goal (a margin of 2 m, or their distance if more), or None where
+    it would hold most of the costmap anyway."""
+    res = costmap.resolution
+    gc, gr = (int(v) for v in costmap.world_to_cell(goal[0], goal[1]))
+    sc, sr = start_cell
+    margin = int(math.ceil(max(2.0, math.hypot(gc - sc, gr - sr) * res) / res))
+    r0, r1 = max(min(sr, gr) - margin, 0), min(max(sr, gr) + margin + 1, costmap.height)
+    c0, c1 = max(min(sc, gc) - margin, 0), min(max(sc, gc) + margin + 1, costmap.width)
+    if (r1 - r0) * (c1 - c0) > 0.5 * costmap.height * costmap.width:
+        return None
+    return _Window((r0, r1, c0, c1), margin)
+
+
+def _dijkstra(layers, start_cell, bounds, resolution):
+    """Shortest path costs from the start over the cells within ``bounds`` (inf elsewhere) and
+    a function giving the (rows, columns) of the cheapest path from the start to a cell."""
+    r0, r1, c0, c1 = bounds
+    passable, escape, depth, step = (None if a is None else a[r0:r1, c0:c1] for a in layers)
+    h, w = r1 - r0, c1 - c0
+    climb = 0.5 * resolution
+    idx = np.arange(h * w).reshape(h, w)
+    src, dst, weight = [], [], []
+    for dr, dc in _NEIGHBOURS:
+        here = (slice(max(-dr, 0), h - max(dr, 0)), slice(max(-dc, 0), w - max(dc, 0)))
+        there = (slice(max(dr, 0), h + min(dr, 0) or None), slice(max(dc, 0), w + min(dc, 0) or None))
+        ok = passable[here] & passable[there]
+        if escape is not None:
+            # out of closed cells only: into one from another no shallower, never from open ones
+            ok |= escape[here] & (passable[there] | (escape[there] & (depth[there] <= depth[here] + climb)))
+        src.append(idx[here][ok])
+        dst.append(idx[there][ok])
+        length = math.sqrt(2.0) if dr and dc else 1.0
+        weight.append(length * step[there][ok])
+    graph = csr_matrix((np.concatenate(weight), (np.concatenate(src), np.concatenate(dst))), shape=(h * w, h * w))
+    first = (start_cell[1] - r0) * w + (start_cell[0] - c0)
+    dist, pred = dijkstra(graph, directed=True, indices=first, return_predecessors=True)
+    full = np.full(layers[0].shape, np.inf)
+    full[r0:r1, c0:c1] = dist.reshape(h, w)
+
+    def trace(cell):
+        cells = [(cell[1] - r0) * w + (cell[0] - c0)]
+        while cells[-1] != first:
+            cells.append(pred[cells[-1]])
+        rows, cols = np.divmod(np.array(cells[::-1]), w)
+        return rows + r0, cols + c0
+
+    return full, trace
 
 
 def _disc(costmap, cell, radius):
