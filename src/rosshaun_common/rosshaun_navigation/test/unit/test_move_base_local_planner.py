@@ -163,3 +163,17 @@ def test_distance_to_polyline():
     line = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]])
     d = distance_to_polyline(np.array([[1.0, 0.5], [3.0, 1.0], [-1.0, 0.0]]), line)
     assert d == pytest.approx([0.5, 1.0, 1.0])
+
+
+@pytest.mark.parametrize("ahead", [0.25, 0.35, 0.45])
+def test_cruises_on_towards_a_goal_ahead_until_it_must_brake(ahead):
+    # a chained line goal 0.25-0.45 m ahead: the robot keeps max_vel_x (a rollout past the goal
+    # is scored to its closest approach: the robot brakes there, it does not drive on past it)
+    cm = _local_costmap(_field())
+    planner = _planner()
+    planner.set_plan(_lane((0.0, 0.0), (ahead, 0.0)))
+    cm.update_origin(0.0, 0.0)
+    cm.update()
+    result = planner.compute((0.0, 0.0, 0.0), (0.3, 0.0), cm)
+    assert result.command.v == pytest.approx(0.3)
+    assert abs(result.command.w) < 0.05

@@ -156,15 +156,23 @@ class DwaPlanner:
         forward = min(p.forward_point_distance, max(goal_dist - p.xy_goal_tolerance, 0.0) / 2.0) \
             if goal_in_window else p.forward_point_distance
         fwd = end[:, :2] + forward * np.column_stack([np.cos(end[:, 2]), np.sin(end[:, 2])])
-        path_cost = distance_to_polyline(end[:, :2], path) + distance_to_polyline(fwd, path)
         if goal_in_window:
             # The final goal: score the trajectory's closest approach, not its end, so the robot
             # does not creep towards the goal at the speed that ends sim_time exactly on it (the
-            # braking limit in the window keeps it from overshooting).
-            approach = np.hypot(trajectories[..., 0] - local_goal[0], trajectories[..., 1] - local_goal[1]).min(axis=1)
+            # braking limit in the window keeps it from overshooting). A trajectory that passes
+            # the goal is scored up to its closest approach only: the robot brakes there, it
+            # will not drive on at constant speed past the plan's end (else every goal in the
+            # window, a chained line goal 0.45 m ahead included, slows it from afar).
+            gaps = np.hypot(trajectories[..., 0] - local_goal[0], trajectories[..., 1] - local_goal[1])
+            nearest = gaps.argmin(axis=1)
+            approach = gaps[np.arange(len(gaps)), nearest]
+            passes = nearest < trajectories.shape[1] - 1
+            end = np.where(passes[:, None], trajectories[np.arange(len(gaps)), nearest], end)
+            fwd = np.where(passes[:, None], end[:, :2], fwd)
             goal_cost = 2.0 * approach
         else:
             goal_cost = np.hypot(*(end[:, :2] - local_goal).T) + np.hypot(*(fwd - local_goal).T)
+        path_cost = distance_to_polyline(end[:, :2], path) + distance_to_polyline(fwd, path)
         occ = np.where(centre_costs == NO_INFORMATION, 0, centre_costs).max(axis=1)
         score = (p.path_distance_bias * path_cost / res + p.goal_distance_bias * goal_cost / res
                  + p.occdist_scale * occ - 1e-3 * vs)   # the last term: of equals, the faster
