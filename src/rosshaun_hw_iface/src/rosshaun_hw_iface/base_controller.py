@@ -12,6 +12,8 @@ are integrated into odometry::
     (1.0, 1.0)
 """
 import math
+import statistics
+from collections import deque
 from dataclasses import dataclass
 from typing import Callable, Optional, Sequence, Tuple
 
@@ -216,18 +218,47 @@ class OdometryState:
 
 
 class StepOdometry:
-    """Dead reckoning from the Mega's cumulative step counters (no encoders on the robot)."""
+    """Dead reckoning from the Mega's cumulative step counters (no encoders on the robot).
+
+    The velocities divide each step delta by the interval between the counts' stamps. The Mega
+    stamps them with rosserial's synced clock, which jumps by tens of milliseconds whenever a
+    time sync lands, while it samples the counts at its own steady feedback period: an interval
+    that is no whole number of the recent usual one (within INTERVAL_SLACK of it) is taken to be
+    the whole number of them it holds, at least one (a clock step; a dropped frame is two). Without this, a
+    sync that set the clock back 40 ms during a turn at 0.8 rad/s reported 3.7 rad/s for one
+    sample, and odom_fusion, trusting it, ended the turn 16 degrees off."""
+
+    INTERVAL_HISTORY = 16   # recent intervals the usual one is the median of
+    INTERVAL_SLACK = 0.3    # of the usual interval
 
     def __init__(self, params: BaseControllerParams):
         self._params = params
         self._last: Optional[Tuple[int, int, float]] = None
+        self._intervals = deque(maxlen=self.INTERVAL_HISTORY)
         self.x = self.y = self.yaw = 0.0
         self.linear = self.angular = 0.0
 
     def reset(self) -> None:
         self._last = None
+        self._intervals.clear()
         self.x = self.y = self.yaw = 0.0
         self.linear = self.angular = 0.0
+
+    def _sample_interval(self, dt: float) -> float:
+        """The time the counts' delta took: ``dt``, or the whole number of usual intervals
+        closest to it where a clock step distorted it."""
+        if len(self._intervals) < 4:
+            if dt > 0.0:
+                self._intervals.append(dt)
+            return dt
+        usual = statistics.median(self._intervals)
+        periods = max(1, round(dt / usual))
+        if abs(dt - periods * usual) <= self.INTERVAL_SLACK * usual:
+            if periods == 1:
+                self._intervals.append(dt)
+            return dt
+        # A step: the whole periods it holds (a clock set forward adds less than one).
+        return max(1, math.floor(dt / usual)) * usual
 
     def update(self, left_steps: int, right_steps: int, stamp: float) -> OdometryState:
         if self._last is None:
@@ -245,7 +276,7 @@ class StepOdometry:
         self.x += distance * math.cos(heading)
         self.y += distance * math.sin(heading)
         self.yaw = math.atan2(math.sin(self.yaw + turn), math.cos(self.yaw + turn))
-        dt = stamp - t0
+        dt = self._sample_interval(stamp - t0)
         if dt > 0.0:
             self.linear = distance / dt
             self.angular = turn / dt

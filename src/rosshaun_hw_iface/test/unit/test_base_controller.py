@@ -125,6 +125,36 @@ def test_odometry_of_a_full_circle_returns_to_the_start():
     assert abs(state.yaw) < 1e-3
 
 
+def _turning_counts(p, rate, period, n):
+    """Step counts of a turn in place at ``rate`` rad/s sampled every ``period`` s."""
+    per_second = rate * 0.21 / p.metres_per_step
+    return [(-round(per_second * period * i), round(per_second * period * i)) for i in range(n)]
+
+
+def test_odometry_velocity_survives_a_clock_step_between_two_counts():
+    # rosserial's time sync sets the Mega's clock back 40 ms (then forward 30 ms) in a turn at
+    # 0.8 rad/s sampled every 50 ms: the stamps jump, the counts do not
+    p = params()
+    odom = StepOdometry(p)
+    stamps = [0.05 * i for i in range(40)]
+    stamps[20:] = [t - 0.04 for t in stamps[20:]]
+    stamps[30:] = [t + 0.03 for t in stamps[30:]]
+    for (left, right), stamp in zip(_turning_counts(p, 0.8, 0.05, 40), stamps):
+        state = odom.update(left, right, stamp)
+        assert state.angular == pytest.approx(0.8, rel=0.05) or stamp == 0.0   # (whole steps)
+
+
+def test_odometry_velocity_over_a_dropped_frame_is_the_mean_over_both_periods():
+    p = params()
+    odom = StepOdometry(p)
+    counts = _turning_counts(p, 0.5, 0.05, 20)
+    for i, ((left, right), stamp) in enumerate(zip(counts, [0.05 * i for i in range(20)])):
+        if i == 12:
+            continue                                  # this frame never arrived
+        state = odom.update(left, right, stamp)
+        assert state.angular == pytest.approx(0.5, rel=0.05) or i == 0
+
+
 def test_covariance_matrix_diagonal():
     m = covariance_matrix([1, 2, 3, 4, 5, 6])
     assert [m[7 * i] for i in range(6)] == [1, 2, 3, 4, 5, 6]
