@@ -177,3 +177,21 @@ def test_cruises_on_towards_a_goal_ahead_until_it_must_brake(ahead):
     result = planner.compute((0.0, 0.0, 0.0), (0.3, 0.0), cm)
     assert result.command.v == pytest.approx(0.3)
     assert abs(result.command.w) < 0.05
+
+
+def test_brakes_for_a_goal_it_has_driven_past():
+    # the next goal of a U-turn lies 0.6 m behind the robot cruising at 0.27 m/s: it slows down
+    # (every forward rollout moves away from the goal) instead of driving on at full speed
+    cm = _local_costmap(_field())
+    planner = _planner()
+    planner.set_plan(_lane((0.0, 0.0), (-0.6, 0.0)))
+    pose, velocity = np.zeros(3), (0.27, 0.0)
+    for _ in range(10):
+        cm.update_origin(pose[0], pose[1])
+        cm.update()
+        result = planner.compute(tuple(pose), velocity, cm)
+        v, w = (result.command.v, result.command.w) if result.command is not None else (0.0, 0.0)
+        assert v <= velocity[0] + 1e-9
+        pose += [v * math.cos(pose[2]) * DT, v * math.sin(pose[2]) * DT, w * DT]
+        velocity = (v, w)
+    assert velocity[0] < 0.05 and pose[0] < 0.2      # stopped within its braking distance

@@ -159,14 +159,16 @@ class DwaPlanner:
         if goal_in_window:
             # The final goal: score the trajectory's closest approach, not its end, so the robot
             # does not creep towards the goal at the speed that ends sim_time exactly on it (the
-            # braking limit in the window keeps it from overshooting). A trajectory that passes
-            # the goal is scored up to its closest approach only: the robot brakes there, it
-            # will not drive on at constant speed past the plan's end (else every goal in the
-            # window, a chained line goal 0.45 m ahead included, slows it from afar).
+            # braking limit in the window keeps it from overshooting). A trajectory that reaches
+            # the goal (within xy_goal_tolerance, on its way: not at its start) is scored up to
+            # its closest approach only: the robot brakes there, it will not drive on at constant
+            # speed past the plan's end (else every goal in the window, a chained line goal
+            # 0.45 m ahead included, slows it from afar). One that only moves away from a goal
+            # behind the robot is scored by its end, as any other.
             gaps = np.hypot(trajectories[..., 0] - local_goal[0], trajectories[..., 1] - local_goal[1])
             nearest = gaps.argmin(axis=1)
             approach = gaps[np.arange(len(gaps)), nearest]
-            passes = nearest < trajectories.shape[1] - 1
+            passes = (nearest > 0) & (nearest < trajectories.shape[1] - 1) & (approach <= p.xy_goal_tolerance)
             end = np.where(passes[:, None], trajectories[np.arange(len(gaps)), nearest], end)
             fwd = np.where(passes[:, None], end[:, :2], fwd)
             goal_cost = 2.0 * approach
