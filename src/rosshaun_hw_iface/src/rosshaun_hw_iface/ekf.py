@@ -5,7 +5,7 @@ State ``[x, y, yaw, v, w, b, c, k]``: the pose in the odom frame, the body twist
 the offset of the IMU's own yaw from the heading and the wheel odometry's yaw-rate scale error.
 Measurements:
 
-* wheel odometry twist ``(v, w (1 + k))``. Stepper odometry is good on straights and poor in turns
+* wheel odometry twist ``(v, w (1 + k))``, its yaw rate gated against a gyro-backed filter. Stepper odometry is good on straights and poor in turns
   (the tyres scrub). Scrub is a scale error, not white noise: the wheels over-report every turn on
   the same ground by about the same share, so ``k`` is a slowly wandering state that the gyro
   teaches in turns, and the yaw-rate noise on top grows with the turn rate. Modelled as white
@@ -64,6 +64,7 @@ PARAMETERS = (
     ("imu_yaw_drift", 0.002, "random walk of the IMU yaw's offset from the heading [rad / sqrt(s)]"),
     ("imu_yaw_tau", 60.0, "time constant with which the IMU's magnetometer pulls its yaw offset back [s]"),
     ("imu_yaw_reanchor", 25, "IMU yaw samples rejected in a row after which its offset is re-anchored"),
+    ("odom_w_reanchor", 5, "wheel yaw rates rejected in a row (against a gyro accepted within sensor_timeout) after which the wheels are believed again"),
     ("gate", 16.0, "innovation gate: squared Mahalanobis distance above which a measurement is rejected"),
 )
 
@@ -99,6 +100,7 @@ class EkfParams:
     imu_yaw_drift: float
     imu_yaw_tau: float
     imu_yaw_reanchor: float
+    odom_w_reanchor: float
     gate: float
 
     @classmethod
@@ -134,10 +136,12 @@ class OdomEkf:
         self.cov = np.diag([1e-6, 1e-6, 1e-6, 0.01, 0.01, params.gyro_bias_initial_std ** 2, 1e-6,
                             params.odom_w_scale_initial_std ** 2])
         self._imu_yaw_misses = 0
+        self._odom_w_misses = 0
+        self._gyro_time = None      # when a gyro sample was last accepted
         self.time = None
         self._imu_yaw_offset = None
         self.rejected = {"odometry": 0, "gyro": 0, "imu_yaw": 0}
-        self.accepted = {"odometry": 0, "gyro": 0, "imu_yaw": 0}
+        self.accepted = {"odometry": 0, "odometry_speed": 0, "gyro": 0, "imu_yaw": 0}
         self.reanchored = 0
 
     @property
@@ -205,9 +209,13 @@ class OdomEkf:
         return True
 
     def update_odometry(self, v: float, w: float, t: float) -> bool:
-        """Wheel odometry twist [m/s], [rad/s], its yaw rate ``(1 + k) w``. Never gated: it is the
-        reference that the others are checked against (a gate here could lock the filter out of its
-        own wheels)."""
+        """Wheel odometry twist [m/s], [rad/s], its yaw rate ``(1 + k) w``. The speed is never
+        gated: it is the reference the others are checked against. The yaw rate is gated against
+        the filter's, but only while the gyro backs that (a gyro sample accepted within
+        ``sensor_timeout``) and for at most ``odom_w_reanchor`` samples in a row, so a lone spike
+        (the Mega's step counts stamped across a clock step, a burst of counts) is rejected and
+        counted while the wheels cannot be locked out for good. Returns whether the yaw rate was
+        used."""
         self.predict(t)
         p = self.params
         if v == 0.0 and w == 0.0:
@@ -221,6 +229,15 @@ class OdomEkf:
         H[1, W] = 1.0 + s[K]
         H[1, K] = s[W]
         innovation = [v - s[V], w - (1.0 + s[K]) * s[W]]
+        gyro_backed = self._gyro_time is not None and t - self._gyro_time <= p.sensor_timeout
+        if gyro_backed and self._odom_w_misses < p.odom_w_reanchor:
+            S = float(H[1] @ self.cov @ H[1] + sw ** 2)
+            if innovation[1] ** 2 / S > p.gate:
+                self._odom_w_misses += 1
+                self.rejected["odometry"] += 1
+                self._update("odometry_speed", None, H[:1], [[sv ** 2]], innovation=innovation[:1], gated=False)
+                return False
+        self._odom_w_misses = 0
         return self._update("odometry", None, H, np.diag([sv ** 2, sw ** 2]), innovation=innovation, gated=False)
 
     def update_gyro(self, rate: float, t: float) -> bool:
@@ -229,7 +246,10 @@ class OdomEkf:
         H = np.zeros(N)
         H[W] = 1.0
         H[B] = 1.0
-        return self._update("gyro", [rate], H, [[self.params.gyro_noise ** 2]])
+        if self._update("gyro", [rate], H, [[self.params.gyro_noise ** 2]]):
+            self._gyro_time = t
+            return True
+        return False
 
     def update_imu_yaw(self, yaw: float, t: float) -> bool:
         """The IMU's own yaw [rad] (about north); its first sample aligns it with the odom frame."""

@@ -87,6 +87,40 @@ def test_a_gyro_spike_is_gated():
     assert f.rejected["gyro"] == 1
 
 
+def _turn(f, spikes=(), gyro_until=math.inf):
+    """5 s standing, then 8 s turning at 0.8 rad/s (spun up in 0.3 s), the wheels claiming 4.7 %
+    more; gyro at 50 Hz (until ``gyro_until``), odometry at 20 Hz between its samples, the samples
+    at ``spikes`` s reporting 3.7 rad/s (the Mega's counts across a rosserial clock step)."""
+    def rate(t):
+        return 0.0 if t < 5.0 else 0.8 * min(1.0, (t - 5.0) / 0.3)
+
+    samples = sorted([(i * 0.02, "gyro") for i in range(1, 651) if i * 0.02 <= gyro_until]
+                     + [(0.01 + i * 0.05, "odom") for i in range(260)])
+    for t, kind in samples:
+        if kind == "gyro":
+            f.update_gyro(rate(t), t)
+        elif any(abs(t - spike) < 0.025 for spike in spikes):
+            f.update_odometry(0.0, 3.7, t)
+        else:
+            f.update_odometry(0.0, rate(t) * 1.047, t)
+    return abs(math.remainder(f.yaw - 0.8 * (0.15 + 13.0 - 5.3), 2 * math.pi))
+
+
+def test_a_wheel_yaw_rate_spike_is_gated_against_the_gyro():
+    f = ekf(imu_orientation_used=False)
+    # ungated, the spike's rate was taken and the gyro samples after it rejected against it
+    assert _turn(f, spikes=(8.01, 10.01)) < math.radians(1.0)
+    assert f.rejected["odometry"] == 2 and f.rejected["gyro"] == 0
+
+
+def test_without_the_gyro_the_wheels_are_not_gated():
+    f = ekf(imu_orientation_used=False)
+    err = _turn(f, spikes=(10.01,), gyro_until=7.0)   # the gyro falls silent mid-turn
+    assert f.rejected["odometry"] == 0
+    # the spike is in the heading (nothing contradicts it), on top of the wheels' scrub
+    assert err > _turn(ekf(imu_orientation_used=False), gyro_until=7.0) + math.radians(1.0)
+
+
 def test_pose_covariance_layout():
     cov = ekf().pose_covariance()
     assert len(cov) == 36
