@@ -41,6 +41,15 @@ path_planner:
   touch_up_spur_min_area: 0.02
   touch_up_spur_clearance: 0.10
   touch_up_spur_rounds: 2
+  # Ring spurs first in those rounds (ring.py): in along a tangent, an arc round a small island
+  # (a trunk) with the body's side 0.08 m off its mapped hull, backed out along the arc's end
+  # tangent; goals every 0.15 m on the arc (move_base, which plans straight to each goal and
+  # bends its plans outward, held the arc). small_lawn, our move_base in the simulator with
+  # ground-truth poses over the plan's exact swaths: 0.938 -> 0.978 of the cuttable area (straight
+  # spurs at 0.10 alone: 0.949), 0 contacts, the body at least 0.068 m off the true trunk; at
+  # 0.05-0.06 m two goals timed out, at 0.10 0.974.
+  touch_up_ring_clearance: 0.08
+  ring_goal_spacing: 0.15
   # [m] stops reached along a straight leg (spur and lane ends, lap corners) are sent this much
   # further along it, so move_base (done within xy_goal_tolerance 0.1) stops at them, not 0.1 m
   # short: small_lawn left a 0.1-0.15 m strip uncut at its east end, reached only by spurs.

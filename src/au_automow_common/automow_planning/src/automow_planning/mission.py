@@ -24,7 +24,8 @@ class Goal(NamedTuple):
     line: bool = False   # a point on a straight leg between two waypoints (``line_spacing``)
 
 
-def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4, stop_lead=0.0, lead_ok=None):
+def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4, stop_lead=0.0, lead_ok=None,
+                 ring_spacing=None):
     """The plan's waypoints thinned to move_base goals: every stop (a heading change over
     ``corner`` rad, a turn in place on the spot, the end, the end of a leg backed up) and every
     lane end are kept; on smooth
@@ -41,7 +42,11 @@ def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4, stop_
     declares a goal reached as soon as the robot is within xy_goal_tolerance of it, so a goal at
     the end itself left the robot up to the tolerance short of it, and the strip beyond uncut (a
     spur's end by the lawn's edge, a corner). ``lead_ok(previous waypoint, led waypoint)`` may
-    refuse a lead (the body would come too near an obstacle); then the stop itself is sent."""
+    refuse a lead (the body would come too near an obstacle); then the stop itself is sent.
+
+    On a ring spur's arc (waypoints of kind ``ring``, ring.py) the goals are ``ring_spacing``
+    apart (default ``min_spacing``): move_base plans straight from the robot to its goal, and
+    its global planner's costs bend that way outward, away from the trunk the arc hugs."""
     goals = []
     travelled = 0.0
     n = len(waypoints)
@@ -70,7 +75,8 @@ def select_goals(waypoints, min_spacing=0.4, corner=0.5, line_spacing=0.4, stop_
             if points:
                 goals.extend(Goal(p, False, line=True) for p in points)
                 travelled = math.hypot(wp.x - points[-1].x, wp.y - points[-1].y)
-        if stop or lane_end or travelled >= min_spacing:
+        spacing = ring_spacing if wp.kind == "ring" and ring_spacing is not None else min_spacing
+        if stop or lane_end or travelled >= spacing:
             if goals and not stop and not lane_end and _same_pose(goals[-1].waypoint, wp):
                 continue
             goal = wp

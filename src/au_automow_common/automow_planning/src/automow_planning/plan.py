@@ -177,6 +177,7 @@ class Plan:
     fill_passes: int = 0                   # passes over gaps the plan's swaths left (see _gap_fill)
     trees: int = 0                         # small trees the lanes bend round (see detour.py)
     spurs: int = 0                         # straight lanes driven in and backed out (see spur.py)
+    ring_spurs: int = 0                    # arcs round a small island driven in and backed out (see ring.py)
 
     @property
     def skipped_area(self) -> float:

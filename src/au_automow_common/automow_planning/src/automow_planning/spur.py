@@ -193,11 +193,12 @@ def plan_spurs(uncut_xy, cell_area, domain, disc_free, safety, base_check, obsta
 
 
 def order_spurs(spurs, start):
-    """Nearest entry next, from ``start``."""
+    """Nearest entry next, from ``start`` (and from each spur's ``exit``: a spur without one
+    ends where it began)."""
     left, out, here = list(spurs), [], start
     while left:
         nxt = min(left, key=lambda sp: math.hypot(sp.entry[0] - here[0], sp.entry[1] - here[1]))
         left.remove(nxt)
         out.append(nxt)
-        here = nxt.entry
+        here = getattr(nxt, "exit", nxt.entry)
     return out

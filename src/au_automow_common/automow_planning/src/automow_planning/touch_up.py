@@ -31,6 +31,7 @@ from automow_planning.coverage import CUT, UNCUT, CoverageGrid
 from automow_planning.plan import (EDGE_EPS, Cutter, Footprint, Plan, PlannerParams, _BaseCheck, _u_turn,
                                    cuttable_area, obstacles_from_map, planning_ground, read_ranged_params,
                                    reachable_area, turn_start_base, waypoints_along)
+from automow_planning.ring import plan_ring_spurs
 from automow_planning.spur import order_spurs, plan_spurs
 from automow_planning.spur import uncut_patches as spur_patches
 from rosshaun_navigation.occupancy import FREE, OCCUPIED
@@ -54,10 +55,14 @@ class TouchUpParams:
     # ~touch_up_spur_rounds: how many of the last rounds plan spurs (1: the last only); a later
     # round's passes and spurs then go over what an earlier round's spurs missed
     touch_up_spur_rounds: int = 1
+    # ~touch_up_ring_clearance [m]: the spur rounds first drive ring spurs (ring.py: in along a
+    # tangent, along an arc round a small island, backed out along the arc's end tangent) with the
+    # body's side this far off the island's hull; 0: none
+    touch_up_ring_clearance: float = 0.0
 
     _RANGES = {"touch_up_passes": (0, 10), "touch_up_min_area": (0.0, 100.0), "touch_up_extend": (0.0, 1.0),
                "touch_up_spur_min_area": (0.0, 100.0), "touch_up_spur_clearance": (0.0, 2.0),
-               "touch_up_spur_rounds": (1, 10)}
+               "touch_up_spur_rounds": (1, 10), "touch_up_ring_clearance": (0.0, 2.0)}
 
     @classmethod
     def from_params(cls, get):
@@ -264,13 +269,34 @@ def plan_touch_up(zones_safety, zones_cut, coverage_map, cutter: Cutter, params:
             kinds.append("lane")
         here = path[-1]
         done.add(index)
-    chosen = []
+    rings, chosen = [], []
     if spurs and touch_up.touch_up_spur_min_area > 0.0 and (path or here is not None):
-        chosen = _touch_up_spurs(path or [here], coverage_map, zones_safety, zones_cut, domain, obstacles, cutter,
-                                 footprint, params, touch_up)
-    if chosen and not path:
+        rings, chosen = _touch_up_spurs(path or [here], coverage_map, zones_safety, zones_cut, domain, obstacles,
+                                        cutter, footprint, params, touch_up)
+    if (rings or chosen) and not path:
         path.append(tuple(here))
         kinds.append("transit")
+    driven_rings = 0
+    for spur in rings:
+        route = router.route(path[-1], spur.entry)
+        if route is None and len(path) == 1:
+            route = [path[0], spur.entry]
+        if route is None:
+            continue
+        for q in route[1:]:
+            path.append(tuple(q))
+            kinds.append("transit")
+        # in along the first point's tangent (a straight leg), along the arc, backed out along
+        # the last point's tangent facing the way it drove
+        fixed_yaw[len(path) - 1] = spur.yaws[0]
+        for k, (disc, yaw) in enumerate(zip(spur.arc, spur.yaws)):
+            fixed_yaw[len(path)] = yaw
+            path.append(tuple(disc))
+            kinds.append("lane" if k == 0 else "ring")
+        fixed_yaw[len(path)] = spur.yaws[-1]
+        path.append(tuple(spur.exit))
+        kinds.append("reverse")
+        driven_rings += 1
     for spur in chosen:
         route = router.route(path[-1], spur.entry)
         if route is None and len(path) == 1:
@@ -291,34 +317,49 @@ def plan_touch_up(zones_safety, zones_cut, coverage_map, cutter: Cutter, params:
     waypoints, path = waypoints_along(path, kinds, cutter, fixed_yaw) if path else ([], [])
     plan = Plan(waypoints=waypoints, disc_path=path, domain=domain, lane_angle=0.0, spacing=spacing,
                 n_cells=len(done), n_lanes=sum(len(p.passes) for i, p in enumerate(patches) if i in done),
-                skipped_cells=sorted(skipped), spurs=len(chosen))
+                skipped_cells=sorted(skipped), spurs=len(chosen), ring_spurs=driven_rings)
     return plan, patches
 
 
 def _touch_up_spurs(disc_path, coverage_map, zones_safety, zones_cut, domain, obstacles, cutter: Cutter,
                     footprint: Footprint, params: PlannerParams, touch_up: TouchUpParams):
-    """Spurs (``spur.plan_spurs``, nearest first from the path's end) over the uncut cells of
+    """Ring spurs (``ring.plan_ring_spurs``, with ``touch_up_ring_clearance`` > 0) and then
+    spurs (``spur.plan_spurs``), each nearest first from the path's end, over the uncut cells of
     ``coverage_map`` that ``disc_path``'s swaths leave and no disc of ``domain`` reaches, in the
-    cuttable area at the spurs' clearance: the rings round trunks and shrubs and the dead ends
-    that passes, kept the plan's clearance plus the turning circle off every obstacle, cannot
-    cut."""
+    cuttable area at the spurs' (or the rings', if smaller) clearance: the rings round trunks and
+    shrubs and the dead ends that passes, kept the plan's clearance plus the turning circle off
+    every obstacle, cannot cut. Returns (ring spurs, spurs)."""
     clearance = touch_up.touch_up_spur_clearance
+    ring_clearance = touch_up.touch_up_ring_clearance
     obstacles = obstacles if obstacles is not None else Polygon()
-    grid = CoverageGrid(cuttable_area(zones_cut, obstacles, cutter, footprint, clearance), cutter.radius,
-                        coverage_map.resolution)
+    grid = CoverageGrid(cuttable_area(zones_cut, obstacles, cutter, footprint,
+                                      min(clearance, ring_clearance) if ring_clearance > 0.0 else clearance),
+                        cutter.radius, coverage_map.resolution)
     for a, b in zip(disc_path[:-1], disc_path[1:]):
         grid.mark_segment(a, b)
     # the robot's own map: what it shows cut is cut; the passes' reach is theirs
     grid.cut |= _cells_cut_in(coverage_map, grid) | grid.cells_in(reachable_area(domain, cutter))
+    cell_area = coverage_map.resolution ** 2
+    rings = []
+    if ring_clearance > 0.0:
+        patches = spur_patches(grid.cut, grid.in_cut_area)
+        if patches.any():
+            rings = plan_ring_spurs(grid.centres(patches), cell_area, domain, zones_safety, obstacles, footprint,
+                                    cutter, ring_clearance, touch_up.touch_up_spur_min_area)
+            rings = order_spurs(rings, disc_path[-1])
+            for ring in rings:
+                way = (ring.entry,) + ring.arc + (ring.exit,)
+                for a, b in zip(way[:-1], way[1:]):
+                    grid.mark_segment(a, b)
     patches = spur_patches(grid.cut, grid.in_cut_area)
     if not patches.any():
-        return []
+        return rings, []
     labels, _ = ndimage.label(patches)
     disc_free = shrink(zones_cut, cutter.radius + params.tracking_margin + EDGE_EPS)
-    chosen = plan_spurs(grid.centres(patches), coverage_map.resolution ** 2, domain, disc_free, zones_safety,
+    chosen = plan_spurs(grid.centres(patches), cell_area, domain, disc_free, zones_safety,
                         _BaseCheck(zones_safety, obstacles, clearance), obstacles, footprint, cutter, clearance,
                         0.0, touch_up.touch_up_spur_min_area, params.spur_max_length, labels[patches])
-    return order_spurs(chosen, disc_path[-1])
+    return rings, order_spurs(chosen, rings[-1].exit if rings else disc_path[-1])
 
 
 def _cells_cut_in(coverage_map, grid):
