@@ -15,11 +15,6 @@ srt: 0.03
 str: 0.004
 stt: 0.06
 ogain: 8.0
-# proposalGain 2: the proposal tempers the scan's information by 2 instead of ogain's 8 (the weights keep
-# 8), so each corner's scans, not odometry (which over-reports turns by about 3 %), set the heading after
-# it. bench/slam's garden, logs 0-2 x 4 filter seeds (12 draws, session 13): ATE 0.138 -> 0.095 m, the map
-# frame's error at the start 0.208 -> 0.092 m, runs with it over 0.3 m 3 -> 0.
-proposalGain: 2.0
 # occMinimumHits 2: a cell is published occupied only after two hits, so single stray echoes
 # (grass, a droplet) and single misplaced endpoints stay out of the map amcl later matches against.
 occMinimumHits: 2
